@@ -1,0 +1,70 @@
+#include "segwave/postprocess/vtk.hpp"
+
+#include <fstream>
+#include <iomanip>
+
+#include "segwave/grid/error.hpp"
+
+namespace segwave::postprocess {
+namespace {
+
+std::ofstream open_for_writing(const std::filesystem::path& file) {
+  std::ofstream out(file);
+  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
+  out << std::setprecision(16);
+  return out;
+}
+
+void write_vts(const std::filesystem::path& file, const StructuredBlock& b) {
+  const std::size_t n = static_cast<std::size_t>(b.ni) * static_cast<std::size_t>(b.nj);
+  SEGWAVE_REQUIRE(b.x.size() == n && b.y.size() == n && (b.z.empty() || b.z.size() == n),
+                  "block " << b.name << ": coordinate arrays do not have " << n << " points");
+  auto out = open_for_writing(file);
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"StructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <StructuredGrid WholeExtent=\"0 " << b.ni - 1 << " 0 " << b.nj - 1 << " 0 0\">\n"
+      << "    <Piece Extent=\"0 " << b.ni - 1 << " 0 " << b.nj - 1 << " 0 0\">\n"
+      << "      <PointData>\n";
+  for (const auto& [name, values] : b.point_scalars) {
+    SEGWAVE_REQUIRE(values.size() == n, "block " << b.name << ": field " << name << " has " << values.size()
+                                                 << " values for " << n << " points");
+    out << "        <DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for (double v : values) out << v << '\n';
+    out << "        </DataArray>\n";
+  }
+  out << "      </PointData>\n      <Points>\n"
+      << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) out << b.x[k] << ' ' << b.y[k] << ' ' << (b.z.empty() ? 0.0 : b.z[k]) << '\n';
+  out << "        </DataArray>\n      </Points>\n    </Piece>\n  </StructuredGrid>\n</VTKFile>\n";
+  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+}
+
+}  // namespace
+
+void write_vtm(const std::filesystem::path& dir, const std::string& stem,
+               const std::vector<StructuredBlock>& blocks) {
+  std::filesystem::create_directories(dir);
+  auto out = open_for_writing(dir / (stem + ".vtm"));
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+      << "  <vtkMultiBlockDataSet>\n";
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const std::string name = stem + "_" + std::to_string(k + 1) + ".vts";
+    write_vts(dir / name, blocks[k]);
+    out << "    <DataSet index=\"" << k << "\" name=\"" << blocks[k].name << "\" file=\"" << name << "\"/>\n";
+  }
+  out << "  </vtkMultiBlockDataSet>\n</VTKFile>\n";
+  SEGWAVE_REQUIRE(out.good(), "error writing " << (dir / (stem + ".vtm")).string());
+}
+
+void write_pvd(const std::filesystem::path& file, const std::vector<PvdEntry>& entries) {
+  auto out = open_for_writing(file);
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  for (const auto& e : entries)
+    out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
+  out << "  </Collection>\n</VTKFile>\n";
+  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+}
+
+}  // namespace segwave::postprocess

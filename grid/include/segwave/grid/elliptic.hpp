@@ -1,0 +1,117 @@
+#pragma once
+/// Elliptic grid generation on a linked segmented grid (seed equations 2-4).
+///
+/// Discrete equations at every interior point (central differences, unit spacing in
+/// computational space, stencil in the host segment):
+///   alpha (x_xixi + phi x_xi) - 2 beta x_xieta + gamma (x_etaeta + psi x_eta) = 0, same for y,
+/// alpha = x_eta^2 + y_eta^2, beta = x_xi x_eta + y_xi y_eta, gamma = x_xi^2 + y_xi^2.
+/// This is the seed's equation (3) with J^2 P = alpha phi and J^2 Q = gamma psi: the
+/// Thomas-Middlecoff scaling of the control functions, under which a line keeps exactly
+/// the relative spacing of its controlling boundary (phi, psi = 0 is Laplace, P = Q = 0).
+/// Irregular junction points (linking.hpp) satisfy x = mean of their edge neighbours.
+/// Fixed points are never written. Both solvers solve the same discrete equations, so
+/// they reach the same grid.
+#include <chrono>
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+#include "segwave/grid/coordinates.hpp"
+#include "segwave/grid/linking.hpp"
+#include "segwave/grid/spec.hpp"
+
+namespace segwave::grid {
+
+/// Control functions of one segment at its IL x JL local points (i fastest):
+/// phi controls the xi lines (from the North/South controlling sides), psi the eta
+/// lines (from East/West), each interpolated linearly across the segment.
+struct SegmentControl {
+  std::vector<double> phi;
+  std::vector<double> psi;
+};
+using ControlSet = std::vector<SegmentControl>;
+
+/// INMESH boundary-spacing control: on each side with KSEG, KSID != 0 the controlling
+/// fixed side's point distribution s_k (cumulative chord length) gives
+/// -(s_k+1 - 2 s_k + s_k-1) / ((s_k+1 - s_k-1) / 2); KSEG = KSID = 0 gives 0 (uniform).
+/// Reads the controlling points from xy (their fixed values), so a moving fixed side
+/// is followed when this is called again.
+ControlSet control_functions(const GridSpec& spec, const Linking& linking, const Coordinates& xy);
+/// phi = psi = 0 everywhere (Laplace generation).
+ControlSet laplace_control(const Linking& linking);
+
+enum class SolverKind { Sor, Fast };
+
+/// One line of the convergence record.
+struct IterationRecord {
+  int iteration = 0;
+  double max_change = 0.0;           ///< max over free points of |change of (x, y)| (length)
+  double max_relative_change = 0.0;  ///< INMESH test: max |dx/x|, |dy/y| over |x|, |y| > E1
+  bool refactorised = false;         ///< fast solver: a new numeric factorisation was made
+};
+
+struct GenerationOptions {
+  SolverKind solver = SolverKind::Fast;
+  /// Fast solver, and SOR when sor_absolute_test: converged when max_change < tolerance.
+  double tolerance = 1e-9;
+  int max_iterations = 200;  ///< fast solver (SOR uses sor.max_iterations)
+  /// SOR: E1, E2, MAX, RF. Converged when max_relative_change < E2 (INMESH test), or
+  /// max_change < tolerance when sor_absolute_test.
+  SorParameters sor;
+  bool sor_absolute_test = false;
+  /// Fast solver: a new numeric factorisation is made when the last step contracted the
+  /// change by less than this factor (else the previous one is reused, chord iteration).
+  double refactor_ratio = 0.25;
+  std::ostream* log = nullptr;  ///< convergence record, one line per logged iteration
+  int log_every = 1;            ///< log iterations 1..10 and every log_every-th after
+};
+
+struct GenerationResult {
+  bool converged = false;
+  int iterations = 0;
+  int n_factorisations = 0;
+  double seconds = 0.0;
+  std::vector<IterationRecord> history;
+};
+
+/// Reusable generator for one topology: the sparsity pattern and the symbolic
+/// factorisation are built once (first fast solve) and reused by every later call,
+/// e.g. every stage of every time step. Holds a reference to the Linking, which must
+/// outlive it. Not copyable; movable.
+class EllipticGenerator {
+ public:
+  explicit EllipticGenerator(const Linking& linking);
+  ~EllipticGenerator();
+  EllipticGenerator(EllipticGenerator&&) noexcept;
+  EllipticGenerator& operator=(EllipticGenerator&&) noexcept;
+  EllipticGenerator(const EllipticGenerator&) = delete;
+  EllipticGenerator& operator=(const EllipticGenerator&) = delete;
+
+  /// Iterates from the current free points of xy (warm start) to convergence; fixed
+  /// points of xy are left bit-for-bit unchanged. Throws NumericalError on a non-finite
+  /// value (xy then holds the last finite iterate). Not converging within the iteration
+  /// limit is reported in the result, not thrown.
+  GenerationResult generate(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+
+  const Linking& linking() const { return *linking_; }
+
+ private:
+  struct Factor;
+  GenerationResult generate_sor(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  GenerationResult generate_fast(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  void build_pattern();
+
+  const Linking* linking_;
+  std::vector<int> free_;      ///< global index of unknown u
+  std::vector<int> row_ptr_;   ///< CSR of the unknowns' rows
+  std::vector<int> col_;
+  std::vector<int> pos_;       ///< per unknown, 9 stencil slots (Interior) -> value position, -1 fixed
+  std::vector<int> nb_pos_;    ///< per irregular neighbour entry -> value position, -1 fixed
+  std::vector<int> diag_pos_;  ///< per unknown -> value position of the diagonal
+  std::unique_ptr<Factor> factor_;
+};
+
+/// Writes the convergence record of a result as a table.
+void print_convergence(const GenerationResult& result, std::ostream& out);
+
+}  // namespace segwave::grid

@@ -1,0 +1,363 @@
+#include "segwave/grid/elliptic.hpp"
+
+#include <umfpack.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+
+#include "segwave/grid/error.hpp"
+
+namespace segwave::grid {
+namespace {
+
+constexpr int kSW = 0, kS = 1, kSE = 2, kW = 3, kP = 4, kE = 5, kNW = 6, kN = 7, kNE = 8;
+
+// Coefficients c of sum_k c_k x_k = 0 (same c for y) at one interior point, from the
+// current stencil values: the lagged (Picard) linearisation of the generation equations.
+inline void winslow_coefficients(const double* X, const double* Y, double phi, double psi, double* c) {
+  const double xxi = 0.5 * (X[kE] - X[kW]), yxi = 0.5 * (Y[kE] - Y[kW]);
+  const double xeta = 0.5 * (X[kN] - X[kS]), yeta = 0.5 * (Y[kN] - Y[kS]);
+  const double a = xeta * xeta + yeta * yeta;
+  const double b = xxi * xeta + yxi * yeta;
+  const double g = xxi * xxi + yxi * yxi;
+  c[kP] = -2.0 * (a + g);
+  c[kE] = a * (1.0 + 0.5 * phi);
+  c[kW] = a * (1.0 - 0.5 * phi);
+  c[kN] = g * (1.0 + 0.5 * psi);
+  c[kS] = g * (1.0 - 0.5 * psi);
+  c[kNE] = c[kSW] = -0.5 * b;
+  c[kNW] = c[kSE] = 0.5 * b;
+}
+
+// Spacing-control value along one controlling distribution of points.
+std::vector<double> spacing_control(const std::vector<Point>& p) {
+  const std::size_t n = p.size();
+  std::vector<double> s(n, 0.0), f(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k) s[k] = s[k - 1] + std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double d1 = 0.5 * (s[k + 1] - s[k - 1]);
+    f[k] = d1 > 0 ? -(s[k + 1] - 2.0 * s[k] + s[k - 1]) / d1 : 0.0;
+  }
+  if (n >= 3) {
+    f[0] = f[1];
+    f[n - 1] = f[n - 2];
+  }
+  return f;
+}
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void log_line(const GenerationOptions& o, const IterationRecord& r, bool last) {
+  if (!o.log) return;
+  if (r.iteration > 10 && r.iteration % std::max(o.log_every, 1) != 0 && !last) return;
+  *o.log << std::setw(8) << r.iteration << std::scientific << std::setprecision(3) << std::setw(14) << r.max_change
+         << std::setw(14) << r.max_relative_change << (r.refactorised ? "  factorised" : "") << std::defaultfloat
+         << '\n';
+}
+
+}  // namespace
+
+ControlSet laplace_control(const Linking& linking) {
+  ControlSet c(static_cast<std::size_t>(linking.n_segments()));
+  for (int s = 0; s < linking.n_segments(); ++s) {
+    c[s].phi.assign(static_cast<std::size_t>(linking.il(s) * linking.jl(s)), 0.0);
+    c[s].psi.assign(c[s].phi.size(), 0.0);
+  }
+  return c;
+}
+
+ControlSet control_functions(const GridSpec& spec, const Linking& linking, const Coordinates& xy) {
+  ControlSet c = laplace_control(linking);
+  for (int s = 0; s < linking.n_segments(); ++s) {
+    const SegmentSpec& seg = spec.segments[s];
+    const int il = seg.il, jl = seg.jl;
+    auto side_control = [&](Side side) {
+      const SideSpec& sd = seg.side(side);
+      const int n = seg.n_side_points(side);
+      if (sd.kseg == 0) return std::vector<double>(static_cast<std::size_t>(n), 0.0);
+      const auto ids = linking.side_points(sd.kseg - 1, static_cast<Side>(std::abs(sd.ksid)));
+      std::vector<Point> p;
+      for (int g : ids) p.push_back({xy.x[g], xy.y[g]});
+      if (sd.ksid < 0) std::reverse(p.begin(), p.end());
+      return spacing_control(p);
+    };
+    const auto psi_w = side_control(Side::West), psi_e = side_control(Side::East);
+    const auto phi_s = side_control(Side::South), phi_n = side_control(Side::North);
+    for (int j = 0; j < jl; ++j)
+      for (int i = 0; i < il; ++i) {
+        const double ti = static_cast<double>(i) / (il - 1), tj = static_cast<double>(j) / (jl - 1);
+        c[s].psi[j * il + i] = (1 - ti) * psi_w[j] + ti * psi_e[j];
+        c[s].phi[j * il + i] = (1 - tj) * phi_s[i] + tj * phi_n[i];
+      }
+  }
+  return c;
+}
+
+struct EllipticGenerator::Factor {
+  void* symbolic = nullptr;
+  void* numeric = nullptr;
+  double control[UMFPACK_CONTROL];
+  double info[UMFPACK_INFO];
+  std::vector<double> values;
+  Factor() {
+    umfpack_di_defaults(control);
+    control[UMFPACK_IRSTEP] = 0;  // the outer iteration corrects; refinement would cost a solve
+  }
+  ~Factor() {
+    if (numeric) umfpack_di_free_numeric(&numeric);
+    if (symbolic) umfpack_di_free_symbolic(&symbolic);
+  }
+};
+
+EllipticGenerator::EllipticGenerator(const Linking& linking) : linking_(&linking) { build_pattern(); }
+EllipticGenerator::~EllipticGenerator() = default;
+EllipticGenerator::EllipticGenerator(EllipticGenerator&&) noexcept = default;
+EllipticGenerator& EllipticGenerator::operator=(EllipticGenerator&&) noexcept = default;
+
+void EllipticGenerator::build_pattern() {
+  const Linking& L = *linking_;
+  const int n = L.n_free();
+  free_.assign(static_cast<std::size_t>(n), -1);
+  for (int g = 0; g < L.n_points(); ++g)
+    if (L.unknown(g) >= 0) free_[L.unknown(g)] = g;
+  // Entries per row as (column, slot id); slot ids index pos_ (interior) or nb_pos_ (irregular).
+  row_ptr_.assign(static_cast<std::size_t>(n) + 1, 0);
+  pos_.assign(static_cast<std::size_t>(n) * 9, -1);
+  diag_pos_.assign(static_cast<std::size_t>(n), -1);
+  nb_pos_.clear();
+  col_.clear();
+  std::vector<std::pair<int, int>> entries;
+  for (int u = 0; u < n; ++u) {
+    const int g = free_[u];
+    entries.clear();
+    if (L.kind(g) == PointKind::Interior) {
+      const auto& st = L.stencil(g);
+      for (int k = 0; k < 9; ++k)
+        if (L.unknown(st[k]) >= 0) entries.push_back({L.unknown(st[k]), k});
+    } else {
+      entries.push_back({u, kP});
+      const auto nb = L.irregular_neighbours(g);
+      const int base = static_cast<int>(nb_pos_.size());
+      nb_pos_.resize(nb_pos_.size() + nb.size(), -1);
+      for (std::size_t m = 0; m < nb.size(); ++m)
+        if (L.unknown(nb[m]) >= 0) entries.push_back({L.unknown(nb[m]), 9 + base + static_cast<int>(m)});
+    }
+    std::sort(entries.begin(), entries.end());
+    int last_col = -1;
+    for (const auto& [col, slot] : entries) {
+      if (col != last_col) col_.push_back(col);
+      last_col = col;
+      const int p = static_cast<int>(col_.size()) - 1;
+      if (slot < 9) pos_[static_cast<std::size_t>(u) * 9 + slot] = p;
+      else nb_pos_[slot - 9] = p;
+      if (col == u) diag_pos_[u] = p;
+    }
+    row_ptr_[u + 1] = static_cast<int>(col_.size());
+  }
+}
+
+GenerationResult EllipticGenerator::generate(const ControlSet& control, Coordinates& xy,
+                                             const GenerationOptions& options) {
+  SEGWAVE_REQUIRE(static_cast<int>(xy.x.size()) == linking_->n_points() && xy.y.size() == xy.x.size(),
+                  "coordinates have " << xy.x.size() << " points, the linking has " << linking_->n_points());
+  SEGWAVE_REQUIRE(static_cast<int>(control.size()) == linking_->n_segments(),
+                  "control set has " << control.size() << " segments, the linking has " << linking_->n_segments());
+  const double t0 = now_seconds();
+  GenerationResult r = options.solver == SolverKind::Sor ? generate_sor(control, xy, options)
+                                                         : generate_fast(control, xy, options);
+  r.seconds = now_seconds() - t0;
+  return r;
+}
+
+GenerationResult EllipticGenerator::generate_sor(const ControlSet& control, Coordinates& xy,
+                                                 const GenerationOptions& o) {
+  const Linking& L = *linking_;
+  const SorParameters& p = o.sor;
+  SEGWAVE_REQUIRE(p.relaxation > 0 && p.relaxation < 2, "SOR relaxation factor RF = " << p.relaxation
+                                                                                      << " must lie in (0, 2)");
+  GenerationResult res;
+  double X[9], Y[9], c[9];
+  for (int it = 1; it <= p.max_iterations; ++it) {
+    IterationRecord rec{it, 0.0, 0.0, false};
+    for (int g : free_) {
+      double xn, yn;
+      if (L.kind(g) == PointKind::Interior) {
+        const auto& st = L.stencil(g);
+        for (int k = 0; k < 9; ++k) {
+          X[k] = xy.x[st[k]];
+          Y[k] = xy.y[st[k]];
+        }
+        const LocalPoint h = L.host(g);
+        const std::size_t li = static_cast<std::size_t>(h.j * L.il(h.segment) + h.i);
+        winslow_coefficients(X, Y, control[h.segment].phi[li], control[h.segment].psi[li], c);
+        if (!(c[kP] < 0)) {
+          throw NumericalError("SOR: degenerate stencil at segment " + std::to_string(h.segment + 1) + ", point (" +
+                               std::to_string(h.i + 1) + ", " + std::to_string(h.j + 1) + ") (coincident points)");
+        }
+        double sx = 0, sy = 0;
+        for (int k = 0; k < 9; ++k)
+          if (k != kP) {
+            sx += c[k] * X[k];
+            sy += c[k] * Y[k];
+          }
+        xn = -sx / c[kP];
+        yn = -sy / c[kP];
+      } else {
+        const auto nb = L.irregular_neighbours(g);
+        double sx = 0, sy = 0;
+        for (int q : nb) {
+          sx += xy.x[q];
+          sy += xy.y[q];
+        }
+        xn = sx / static_cast<double>(nb.size());
+        yn = sy / static_cast<double>(nb.size());
+      }
+      const double dx = p.relaxation * (xn - xy.x[g]), dy = p.relaxation * (yn - xy.y[g]);
+      if (!std::isfinite(dx) || !std::isfinite(dy))
+        throw NumericalError("SOR diverged at iteration " + std::to_string(it) + " (non-finite update)");
+      rec.max_change = std::max(rec.max_change, std::hypot(dx, dy));
+      if (std::abs(xy.x[g]) > p.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dx / xy.x[g]));
+      if (std::abs(xy.y[g]) > p.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dy / xy.y[g]));
+      xy.x[g] += dx;
+      xy.y[g] += dy;
+    }
+    res.history.push_back(rec);
+    res.iterations = it;
+    res.converged = o.sor_absolute_test ? rec.max_change < o.tolerance : rec.max_relative_change < p.e2;
+    log_line(o, rec, res.converged || it == p.max_iterations);
+    if (res.converged) break;
+  }
+  return res;
+}
+
+GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coordinates& xy,
+                                                  const GenerationOptions& o) {
+  const Linking& L = *linking_;
+  const int n = static_cast<int>(free_.size());
+  GenerationResult res;
+  if (n == 0) {
+    res.converged = true;
+    return res;
+  }
+  if (!factor_) factor_ = std::make_unique<Factor>();
+  Factor& F = *factor_;
+  std::vector<double> values(col_.size()), rx(static_cast<std::size_t>(n)), ry(rx.size()), dx(rx.size()),
+      dy(rx.size());
+  double X[9], Y[9], c[9];
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    std::fill(values.begin(), values.end(), 0.0);
+    for (int u = 0; u < n; ++u) {
+      const int g = free_[u];
+      if (L.kind(g) == PointKind::Interior) {
+        const auto& st = L.stencil(g);
+        for (int k = 0; k < 9; ++k) {
+          X[k] = xy.x[st[k]];
+          Y[k] = xy.y[st[k]];
+        }
+        const LocalPoint h = L.host(g);
+        const std::size_t li = static_cast<std::size_t>(h.j * L.il(h.segment) + h.i);
+        winslow_coefficients(X, Y, control[h.segment].phi[li], control[h.segment].psi[li], c);
+        // Rows normalised to a unit diagonal, so that a factorisation kept from an earlier
+        // iterate (chord steps) still scales the correction right where alpha, gamma changed.
+        if (!(c[kP] < 0))
+          throw NumericalError("grid generation: degenerate stencil at segment " + std::to_string(h.segment + 1) +
+                               ", point (" + std::to_string(h.i + 1) + ", " + std::to_string(h.j + 1) +
+                               ") (coincident points)");
+        const double inv = 1.0 / c[kP];
+        for (double& ck : c) ck *= inv;
+        double sx = 0, sy = 0;
+        const int* pos = &pos_[static_cast<std::size_t>(u) * 9];
+        for (int k = 0; k < 9; ++k) {
+          sx += c[k] * X[k];
+          sy += c[k] * Y[k];
+          if (pos[k] >= 0) values[pos[k]] += c[k];
+        }
+        rx[u] = -sx;
+        ry[u] = -sy;
+      } else {
+        const auto nb = L.irregular_neighbours(g);
+        const double w = 1.0 / static_cast<double>(nb.size());
+        double sx = xy.x[g], sy = xy.y[g];
+        values[diag_pos_[u]] += 1.0;
+        for (std::size_t m = 0; m < nb.size(); ++m) {
+          sx -= w * xy.x[nb[m]];
+          sy -= w * xy.y[nb[m]];
+        }
+        rx[u] = -sx;
+        ry[u] = -sy;
+      }
+    }
+    // Irregular rows' off-diagonal values (their positions were stored in row order).
+    {
+      std::size_t m = 0;
+      for (int u = 0; u < n; ++u) {
+        const int g = free_[u];
+        if (L.kind(g) != PointKind::Irregular) continue;
+        const auto nb = L.irregular_neighbours(g);
+        const double w = 1.0 / static_cast<double>(nb.size());
+        for (std::size_t k = 0; k < nb.size(); ++k, ++m)
+          if (nb_pos_[m] >= 0) values[nb_pos_[m]] -= w;
+      }
+    }
+    // Chord iteration: keep the factorisation (also from an earlier call: warm start)
+    // while it contracts the change fast enough; refactor when it stalls.
+    const std::size_t nh = res.history.size();
+    const bool refactor =
+        F.numeric == nullptr || (nh >= 2 && res.history[nh - 1].max_change > o.refactor_ratio * res.history[nh - 2].max_change);
+    IterationRecord rec{it, 0.0, 0.0, false};
+    if (F.symbolic == nullptr) {
+      const int status = umfpack_di_symbolic(n, n, row_ptr_.data(), col_.data(), values.data(), &F.symbolic,
+                                             F.control, F.info);
+      SEGWAVE_REQUIRE(status == UMFPACK_OK, "UMFPACK symbolic analysis failed (status " << status << ")");
+    }
+    if (refactor || F.numeric == nullptr) {
+      if (F.numeric) umfpack_di_free_numeric(&F.numeric);
+      const int status =
+          umfpack_di_numeric(row_ptr_.data(), col_.data(), values.data(), F.symbolic, &F.numeric, F.control, F.info);
+      if (status != UMFPACK_OK) {
+        if (F.numeric) umfpack_di_free_numeric(&F.numeric);
+        throw NumericalError("grid generation: the linearised system is singular (UMFPACK status " +
+                             std::to_string(status) + "); the grid is degenerate (coincident points?)");
+      }
+      F.values = values;
+      rec.refactorised = true;
+      ++res.n_factorisations;
+    }
+    umfpack_di_solve(UMFPACK_At, row_ptr_.data(), col_.data(), F.values.data(), dx.data(), rx.data(), F.numeric,
+                     F.control, F.info);
+    umfpack_di_solve(UMFPACK_At, row_ptr_.data(), col_.data(), F.values.data(), dy.data(), ry.data(), F.numeric,
+                     F.control, F.info);
+    for (int u = 0; u < n; ++u) {
+      if (!std::isfinite(dx[u]) || !std::isfinite(dy[u]))
+        throw NumericalError("grid generation diverged at iteration " + std::to_string(it) + " (non-finite update)");
+      rec.max_change = std::max(rec.max_change, std::hypot(dx[u], dy[u]));
+    }
+    for (int u = 0; u < n; ++u) {
+      const int g = free_[u];
+      if (std::abs(xy.x[g]) > o.sor.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dx[u] / xy.x[g]));
+      if (std::abs(xy.y[g]) > o.sor.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dy[u] / xy.y[g]));
+      xy.x[g] += dx[u];
+      xy.y[g] += dy[u];
+    }
+    res.history.push_back(rec);
+    res.iterations = it;
+    res.converged = rec.max_change < o.tolerance;
+    log_line(o, rec, res.converged || it == o.max_iterations);
+    if (res.converged) break;
+  }
+  return res;
+}
+
+void print_convergence(const GenerationResult& result, std::ostream& out) {
+  out << "iteration    max change  max rel change\n";
+  for (const auto& r : result.history)
+    out << std::setw(9) << r.iteration << std::scientific << std::setprecision(3) << std::setw(14) << r.max_change
+        << std::setw(16) << r.max_relative_change << (r.refactorised ? "  factorised" : "") << std::defaultfloat
+        << '\n';
+}
+
+}  // namespace segwave::grid

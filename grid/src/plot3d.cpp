@@ -1,0 +1,79 @@
+#include "segwave/grid/plot3d.hpp"
+
+#include <fstream>
+#include <iomanip>
+
+#include "segwave/grid/error.hpp"
+
+namespace segwave::grid {
+
+std::vector<Plot3dBlock> grid_blocks(const Linking& linking, const Coordinates& xy) {
+  std::vector<Plot3dBlock> blocks(static_cast<std::size_t>(linking.n_segments()));
+  for (int s = 0; s < linking.n_segments(); ++s) {
+    blocks[s].ni = linking.il(s);
+    blocks[s].nj = linking.jl(s);
+    segment_coordinates(linking, xy, s, blocks[s].x, blocks[s].y);
+  }
+  return blocks;
+}
+
+void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlock>& blocks) {
+  std::ofstream out(file);
+  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
+  out << blocks.size() << '\n';
+  for (const auto& b : blocks) out << b.ni << ' ' << b.nj << '\n';
+  out << std::setprecision(17);
+  for (const auto& b : blocks) {
+    int col = 0;
+    for (const auto* v : {&b.x, &b.y})
+      for (double d : *v) out << d << (++col % 4 == 0 ? '\n' : ' ');
+    if (col % 4 != 0) out << '\n';
+  }
+  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+}
+
+std::vector<Plot3dBlock> read_plot3d(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  SEGWAVE_REQUIRE(in, "cannot open Plot3D file " << file.string());
+  long nb = 0;
+  SEGWAVE_REQUIRE(in >> nb && nb > 0 && nb < 100000,
+                  file.string() << ": first value must be the number of blocks (got " << nb << ")");
+  std::vector<Plot3dBlock> blocks(static_cast<std::size_t>(nb));
+  for (long b = 0; b < nb; ++b) {
+    auto& bl = blocks[static_cast<std::size_t>(b)];
+    SEGWAVE_REQUIRE(in >> bl.ni >> bl.nj && bl.ni > 0 && bl.nj > 0,
+                    file.string() << ": block " << b + 1 << ": cannot read its dimensions ni nj");
+  }
+  for (long b = 0; b < nb; ++b) {
+    auto& bl = blocks[static_cast<std::size_t>(b)];
+    const std::size_t n = static_cast<std::size_t>(bl.ni) * static_cast<std::size_t>(bl.nj);
+    bl.x.resize(n);
+    bl.y.resize(n);
+    for (auto* v : {&bl.x, &bl.y})
+      for (std::size_t k = 0; k < n; ++k)
+        SEGWAVE_REQUIRE(in >> (*v)[k], file.string() << ": block " << b + 1 << ": value " << k + 1 << " of "
+                                                      << (v == &bl.x ? "x" : "y") << " is missing or not a number");
+  }
+  return blocks;
+}
+
+void coordinates_from_blocks(const Linking& linking, const std::vector<Plot3dBlock>& blocks, Coordinates& xy) {
+  SEGWAVE_REQUIRE(static_cast<int>(blocks.size()) == linking.n_segments(),
+                  "grid has " << blocks.size() << " blocks, the topology has " << linking.n_segments() << " segments");
+  for (int s = 0; s < linking.n_segments(); ++s)
+    SEGWAVE_REQUIRE(blocks[s].ni == linking.il(s) && blocks[s].nj == linking.jl(s),
+                    "block " << s + 1 << " is " << blocks[s].ni << " x " << blocks[s].nj << ", segment " << s + 1
+                             << " is " << linking.il(s) << " x " << linking.jl(s));
+  xy.x.resize(static_cast<std::size_t>(linking.n_points()));
+  xy.y.resize(xy.x.size());
+  for (int s = 0; s < linking.n_segments(); ++s)
+    for (int j = 0; j < linking.jl(s); ++j)
+      for (int i = 0; i < linking.il(s); ++i) {
+        const int g = linking.global(s, i, j);
+        if (g < 0 || linking.kind(g) == PointKind::Fixed) continue;
+        xy.x[g] = blocks[s].x[j * linking.il(s) + i];
+        xy.y[g] = blocks[s].y[j * linking.il(s) + i];
+      }
+}
+
+}  // namespace segwave::grid

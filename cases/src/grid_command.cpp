@@ -1,13 +1,192 @@
+// segwave grid: generate a segmented grid from a deck, a TOML case or a restart file.
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "grid_input.hpp"
+#include "segwave/grid/coordinates.hpp"
+#include "segwave/grid/deck.hpp"
+#include "segwave/grid/elliptic.hpp"
+#include "segwave/grid/error.hpp"
+#include "segwave/grid/linking.hpp"
+#include "segwave/grid/plot3d.hpp"
+#include "segwave/grid/quality.hpp"
+#include "segwave/grid/restart.hpp"
+#include "segwave/postprocess/vtk.hpp"
 
 namespace segwave::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace segwave::grid;
+
+struct GridOptions {
+  std::string input;
+  std::string restart;
+  std::string out;
+  std::string solver = "fast";
+  double tolerance = 1e-9;
+  int max_iterations = 200;
+  bool no_control = false;
+  int log_every = 0;
+};
+
+nlohmann::json figures_json(const QualityFigures& q) {
+  return {{"cells", q.n_cells},
+          {"folded_cells", q.n_folded},
+          {"min_jacobian", q.min_jacobian},
+          {"min_jacobian_cell", q.worst_cell},
+          {"min_scaled_jacobian", q.min_scaled_jacobian},
+          {"max_skew_deg", q.max_skew_deg},
+          {"max_aspect_ratio", q.max_aspect_ratio},
+          {"max_growth_ratio", q.max_growth_ratio},
+          {"max_skew_at_fixed_sides_deg", q.max_boundary_skew_deg}};
+}
+
+std::vector<postprocess::StructuredBlock> vtk_blocks(const Linking& L, const Coordinates& xy) {
+  std::vector<postprocess::StructuredBlock> out;
+  const auto blocks = grid_blocks(L, xy);
+  for (int s = 0; s < L.n_segments(); ++s) {
+    postprocess::StructuredBlock b;
+    b.name = "segment " + std::to_string(s + 1);
+    b.ni = blocks[s].ni;
+    b.nj = blocks[s].nj;
+    b.x = blocks[s].x;
+    b.y = blocks[s].y;
+    std::vector<double> kind(b.x.size());
+    for (std::size_t k = 0; k < kind.size(); ++k) {
+      const int g = L.segment_points(s)[k];
+      kind[k] = g < 0 ? -1.0 : static_cast<double>(static_cast<int>(L.kind(g)));
+    }
+    b.point_scalars["point_kind"] = std::move(kind);  // 0 fixed, 1 interior, 2 irregular, -1 ghost
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
+  // 1. Input: everything is read and checked before anything is written.
+  GridSpec spec;
+  std::vector<Plot3dBlock> warm;
+  if (!opt.restart.empty()) {
+    RestartState st = read_restart(opt.restart);
+    spec = std::move(st.spec);
+    warm = std::move(st.blocks);
+    if (!opt.input.empty()) {
+      Deck mods = read_deck(opt.input);
+      SEGWAVE_REQUIRE(mods.restart, opt.input << ": a restart run needs INT = 1 on card (1)");
+      spec.sor = mods.spec.sor;
+      apply_control_modifications(spec, mods.modifications, opt.input);
+      out << "restart from " << opt.restart << " with " << mods.modifications.size()
+          << " control modification card(s) from " << opt.input << "\n";
+    }
+  } else {
+    SEGWAVE_REQUIRE(!opt.input.empty(), "give an input file (deck or .toml) or --restart <file>");
+    spec = read_grid_input(opt.input);
+  }
+  const Linking linking = Linking::build(spec);
+  out << "segments " << linking.n_segments() << ", points " << linking.n_points() << " (free " << linking.n_free()
+      << "), cells " << linking.cells().size() << ", irregular junctions " << linking.junction_polygons().size()
+      << "\n";
+
+  // 2. Initial grid and generation.
+  Coordinates xy = initial_coordinates(spec, linking);
+  if (!warm.empty()) coordinates_from_blocks(linking, warm, xy);
+  GenerationOptions go;
+  SEGWAVE_REQUIRE(opt.solver == "fast" || opt.solver == "sor",
+                  "--solver " << opt.solver << ": use 'fast' or 'sor'");
+  go.solver = opt.solver == "sor" ? SolverKind::Sor : SolverKind::Fast;
+  go.tolerance = opt.tolerance;
+  go.max_iterations = opt.max_iterations;
+  go.sor = spec.sor;
+  go.log = &out;
+  go.log_every = opt.log_every > 0 ? opt.log_every : (go.solver == SolverKind::Sor ? 10 : 1);
+  const ControlSet control = opt.no_control ? laplace_control(linking) : control_functions(spec, linking, xy);
+  out << "convergence record (" << opt.solver << "): iteration, max change, max relative change\n";
+  EllipticGenerator generator(linking);
+  const GenerationResult res = generator.generate(control, xy, go);
+  out << (res.converged ? "converged" : "NOT converged") << " after " << res.iterations << " iterations in "
+      << std::setprecision(3) << res.seconds << " s\n";
+  if (!res.converged)
+    err << "segwave grid: warning: not converged within the iteration limit; the grid is written as it stands "
+           "(restart from it to continue)\n";
+
+  // 3. Quality; a folded grid is a failure, written aside for inspection only.
+  const GridQuality q = grid_quality(spec, linking, xy);
+  fs::create_directories(opt.out);
+  if (q.folded()) {
+    write_plot3d(fs::path(opt.out) / "folded.xyz", grid_blocks(linking, xy));
+    postprocess::write_vtm(opt.out, "folded", vtk_blocks(linking, xy));
+    throw NumericalError("the grid folds: " + std::to_string(q.overall.n_folded) +
+                         " cells with a non-positive Jacobian, the worst at " + q.overall.worst_cell +
+                         " (min J " + std::to_string(q.overall.min_jacobian) + "); written to " +
+                         (fs::path(opt.out) / "folded.vtm").string() + " for inspection");
+  }
+  for (int s = 0; s < linking.n_segments(); ++s)
+    out << "segment " << s + 1 << ": " << quality_summary(q.segments[s]) << "\n";
+  out << "overall: " << quality_summary(q.overall) << "\n";
+
+  // 4. Outputs.
+  const fs::path dir(opt.out);
+  write_plot3d(dir / "grid.xyz", grid_blocks(linking, xy));
+  postprocess::write_vtm(dir, "grid", vtk_blocks(linking, xy));
+  write_restart(dir / "restart.sgw", spec, linking, xy);
+  nlohmann::json j;
+  j["input"] = opt.restart.empty() ? opt.input : opt.restart;
+  j["solver"] = opt.solver;
+  j["converged"] = res.converged;
+  j["iterations"] = res.iterations;
+  j["factorisations"] = res.n_factorisations;
+  j["seconds"] = res.seconds;
+  j["final_max_change"] = res.history.empty() ? 0.0 : res.history.back().max_change;
+  j["points"] = linking.n_points();
+  j["free_points"] = linking.n_free();
+  j["irregular_junctions"] = linking.junction_polygons().size();
+  j["overall"] = figures_json(q.overall);
+  for (int s = 0; s < linking.n_segments(); ++s) {
+    auto f = figures_json(q.segments[s]);
+    f["segment"] = s + 1;
+    j["segments"].push_back(f);
+  }
+  std::ofstream(dir / "quality.json") << j.dump(2) << "\n";
+  {
+    std::ofstream conv(dir / "convergence.csv");
+    conv << "iteration,max_change,max_relative_change,factorised\n" << std::setprecision(6);
+    for (const auto& r : res.history)
+      conv << r.iteration << ',' << r.max_change << ',' << r.max_relative_change << ',' << r.refactorised << '\n';
+  }
+  out << "wrote " << (dir / "grid.xyz").string() << ", " << (dir / "grid.vtm").string() << ", "
+      << (dir / "quality.json").string() << ", " << (dir / "restart.sgw").string() << "\n";
+  return 0;
+}
+
+}  // namespace
 
 Subcommand add_grid_command(CLI::App& parent) {
-  CLI::App* sub = parent.add_subcommand("grid", "Generate a segmented boundary-fitted grid");
-  return {sub, [](std::ostream&, std::ostream& err) {
-            err << "segwave grid: not available yet\n";
-            return 1;
-          }};
+  auto opt = std::make_shared<GridOptions>();
+  CLI::App* sub = parent.add_subcommand(
+      "grid",
+      "Generate a segmented boundary-fitted grid.\n"
+      "  segwave grid deck.inp --out dir            INMESH card deck, initial run (INT = 0)\n"
+      "  segwave grid case.toml --out dir           TOML case file (docs/grid.md)\n"
+      "  segwave grid --restart dir/restart.sgw [mods.inp] --out dir2   restart run, cards (1) and (5)\n"
+      "Writes grid.xyz (Plot3D), grid.vtm (ParaView), quality.json, convergence.csv, restart.sgw.");
+  sub->add_option("input", opt->input, "deck or .toml case (with --restart: the INT = 1 deck of cards (5))");
+  sub->add_option("--restart", opt->restart, "restart file of an earlier run (its mesh is the initial guess)");
+  sub->add_option("--out", opt->out, "output directory")->required();
+  sub->add_option("--solver", opt->solver, "fast (sparse direct chord/Picard, default) or sor (INMESH point SOR)")
+      ->check(CLI::IsMember({"fast", "sor"}));
+  sub->add_option("--tolerance", opt->tolerance, "fast solver: converged when the max point change < this")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--max-iterations", opt->max_iterations, "fast solver iteration limit (SOR uses MAX of card (1))")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--no-control", opt->no_control, "ignore KSEG/KSID: Laplace generation (P = Q = 0)");
+  sub->add_option("--log-every", opt->log_every, "print the record every N iterations after the first 10");
+  return {sub, [opt](std::ostream& out, std::ostream& err) { return run_grid(*opt, out, err); }};
 }
 
 }  // namespace segwave::app

@@ -1,0 +1,91 @@
+#include "segwave/grid/restart.hpp"
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "segwave/grid/error.hpp"
+
+namespace segwave::grid {
+
+void write_restart(const std::filesystem::path& file, const GridSpec& spec, const Linking& linking,
+                   const Coordinates& xy) {
+  std::ofstream out(file);
+  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
+  out << "segwave-restart 1\n" << format_deck(spec) << "mesh\n";
+  const auto blocks = grid_blocks(linking, xy);
+  out << std::setprecision(17);
+  for (const auto& b : blocks) {
+    out << b.ni << ' ' << b.nj << '\n';
+    for (std::size_t k = 0; k < b.x.size(); ++k) out << b.x[k] << ' ' << b.y[k] << '\n';
+  }
+  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+}
+
+RestartState read_restart(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::ifstream in(file);
+  SEGWAVE_REQUIRE(in, "cannot open restart file " << name);
+  std::string header;
+  std::getline(in, header);
+  if (header.rfind("segwave-restart 1", 0) != 0)
+    throw InputError(name, {name + ":1: not a segwave restart file (first line '" + header + "')"});
+  std::stringstream deck_text;
+  std::string line;
+  int line_no = 1, mesh_line = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line == "mesh") {
+      mesh_line = line_no;
+      break;
+    }
+    deck_text << line << '\n';
+  }
+  if (mesh_line == 0) throw InputError(name, {name + ": no 'mesh' section"});
+  // The deck part starts at line 2 of the file; keep line numbers meaningful.
+  std::string text(1, '\n');
+  text += deck_text.str();
+  Deck deck = parse_deck(text, name);
+  RestartState st;
+  st.spec = std::move(deck.spec);
+  for (const SegmentSpec& seg : st.spec.segments) {
+    Plot3dBlock b;
+    if (!(in >> b.ni >> b.nj) || b.ni != seg.il || b.nj != seg.jl)
+      throw InputError(name, {name + ": mesh block " + std::to_string(seg.number) + " should be " +
+                              std::to_string(seg.il) + " x " + std::to_string(seg.jl)});
+    b.x.resize(static_cast<std::size_t>(b.ni * b.nj));
+    b.y.resize(b.x.size());
+    for (std::size_t k = 0; k < b.x.size(); ++k)
+      if (!(in >> b.x[k] >> b.y[k]))
+        throw InputError(name, {name + ": mesh block " + std::to_string(seg.number) + ": point " +
+                                std::to_string(k + 1) + " is missing or not a number"});
+    st.blocks.push_back(std::move(b));
+  }
+  return st;
+}
+
+void apply_control_modifications(GridSpec& spec, const std::vector<ControlModification>& cards,
+                                 const std::string& source) {
+  std::vector<std::string> problems;
+  for (const ControlModification& c : cards) {
+    const std::string at = source + ":" + std::to_string(c.line) + ": card (5) " + std::to_string(c.nseg) + " " +
+                           std::to_string(c.nsid) + " " + std::to_string(c.kseg) + " " + std::to_string(c.ksid);
+    if (c.nseg < 1 || c.nseg > spec.n_segments()) {
+      problems.push_back(at + ": segment " + std::to_string(c.nseg) + " does not exist (1.." +
+                         std::to_string(spec.n_segments()) + ")");
+      continue;
+    }
+    if (c.nsid < 1 || c.nsid > 4) {
+      problems.push_back(at + ": NSID = " + std::to_string(c.nsid) + " is not a side (1..4)");
+      continue;
+    }
+    SideSpec& sd = spec.segment(c.nseg).side(static_cast<Side>(c.nsid));
+    sd.kseg = c.kseg;
+    sd.ksid = c.ksid;
+    sd.line = c.line;
+  }
+  if (!problems.empty()) throw InputError(source, std::move(problems));
+  require_valid(spec);
+}
+
+}  // namespace segwave::grid

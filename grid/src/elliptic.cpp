@@ -3,6 +3,8 @@
 #include <umfpack.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -106,6 +108,8 @@ struct EllipticGenerator::Factor {
   Factor() {
     umfpack_di_defaults(control);
     control[UMFPACK_IRSTEP] = 0;  // the outer iteration corrects; refinement would cost a solve
+    if (const char* e = std::getenv("SEGWAVE_UMF_STRATEGY")) control[UMFPACK_STRATEGY] = std::atof(e);
+    if (const char* e = std::getenv("SEGWAVE_UMF_ORDERING")) control[UMFPACK_ORDERING] = std::atof(e);
   }
   ~Factor() {
     if (numeric) umfpack_di_free_numeric(&numeric);
@@ -324,6 +328,9 @@ GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coo
                              std::to_string(status) + "); the grid is degenerate (coincident points?)");
       }
       F.values = values;
+      if (std::getenv("SEGWAVE_UMF_INFO"))
+        std::fprintf(stderr, "umf: flops %.3g lnz %.3g unz %.3g numeric %.3f s ordering %g\n", F.info[UMFPACK_FLOPS],
+                     F.info[UMFPACK_LNZ], F.info[UMFPACK_UNZ], F.info[UMFPACK_NUMERIC_TIME], F.info[UMFPACK_ORDERING_USED]);
       rec.refactorised = true;
       ++res.n_factorisations;
     }

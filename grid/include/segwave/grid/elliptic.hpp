@@ -61,7 +61,7 @@ struct GenerationOptions {
   bool sor_absolute_test = false;
   /// Fast solver: a new numeric factorisation is made when the last step contracted the
   /// change by less than this factor (else the previous one is reused, chord iteration).
-  double refactor_ratio = 0.25;
+  double refactor_ratio = 0.7;
   std::ostream* log = nullptr;  ///< convergence record, one line per logged iteration
   int log_every = 1;            ///< log iterations 1..10 and every log_every-th after
 };

@@ -61,6 +61,7 @@ void run(benchmark::State& state, SolverKind solver) {
   o.sor.max_iterations = 2000000;
   o.sor.relaxation = static_cast<double>(state.range(0)) / 100.0;
   if (const char* e = std::getenv("SEGWAVE_REFACTOR")) o.refactor_ratio = std::atof(e);
+  if (const char* e = std::getenv("SEGWAVE_ANDERSON")) o.anderson_depth = std::atoi(e);
   GenerationResult r;
   for (auto _ : state) {
     state.PauseTiming();

@@ -2,9 +2,10 @@
 
 #include <umfpack.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
+#include <deque>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -108,8 +109,6 @@ struct EllipticGenerator::Factor {
   Factor() {
     umfpack_di_defaults(control);
     control[UMFPACK_IRSTEP] = 0;  // the outer iteration corrects; refinement would cost a solve
-    if (const char* e = std::getenv("SEGWAVE_UMF_STRATEGY")) control[UMFPACK_STRATEGY] = std::atof(e);
-    if (const char* e = std::getenv("SEGWAVE_UMF_ORDERING")) control[UMFPACK_ORDERING] = std::atof(e);
   }
   ~Factor() {
     if (numeric) umfpack_di_free_numeric(&numeric);
@@ -252,6 +251,16 @@ GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coo
   std::vector<double> values(col_.size()), rx(static_cast<std::size_t>(n)), ry(rx.size()), dx(rx.size()),
       dy(rx.size());
   double X[9], Y[9], c[9];
+  struct {
+    std::deque<Eigen::VectorXd> dx, df;
+    Eigen::VectorXd x_prev, f_prev;
+    bool has_previous = false;
+    void clear() {
+      dx.clear();
+      df.clear();
+      has_previous = false;
+    }
+  } anderson;
   for (int it = 1; it <= o.max_iterations; ++it) {
     std::fill(values.begin(), values.end(), 0.0);
     for (int u = 0; u < n; ++u) {
@@ -328,9 +337,6 @@ GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coo
                              std::to_string(status) + "); the grid is degenerate (coincident points?)");
       }
       F.values = values;
-      if (std::getenv("SEGWAVE_UMF_INFO"))
-        std::fprintf(stderr, "umf: flops %.3g lnz %.3g unz %.3g numeric %.3f s ordering %g\n", F.info[UMFPACK_FLOPS],
-                     F.info[UMFPACK_LNZ], F.info[UMFPACK_UNZ], F.info[UMFPACK_NUMERIC_TIME], F.info[UMFPACK_ORDERING_USED]);
       rec.refactorised = true;
       ++res.n_factorisations;
     }
@@ -347,8 +353,49 @@ GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coo
       const int g = free_[u];
       if (std::abs(xy.x[g]) > o.sor.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dx[u] / xy.x[g]));
       if (std::abs(xy.y[g]) > o.sor.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dy[u] / xy.y[g]));
-      xy.x[g] += dx[u];
-      xy.y[g] += dy[u];
+    }
+    if (o.anderson_depth > 0) {
+      // Anderson acceleration of the chord/Picard fixed-point map x -> x + step; the map
+      // changes with a new factorisation, so the history restarts there.
+      Eigen::VectorXd xv(2 * n), fv(2 * n);
+      for (int u = 0; u < n; ++u) {
+        xv[u] = xy.x[free_[u]];
+        xv[n + u] = xy.y[free_[u]];
+        fv[u] = dx[u];
+        fv[n + u] = dy[u];
+      }
+      if (rec.refactorised) anderson.clear();
+      if (anderson.has_previous) {
+        anderson.dx.push_back(xv - anderson.x_prev);
+        anderson.df.push_back(fv - anderson.f_prev);
+        if (static_cast<int>(anderson.dx.size()) > o.anderson_depth) {
+          anderson.dx.pop_front();
+          anderson.df.pop_front();
+        }
+      }
+      anderson.x_prev = xv;
+      anderson.f_prev = fv;
+      anderson.has_previous = true;
+      Eigen::VectorXd step = fv;
+      if (!anderson.df.empty()) {
+        const Eigen::Index m = static_cast<Eigen::Index>(anderson.df.size());
+        Eigen::MatrixXd DF(2 * n, m), DX(2 * n, m);
+        for (Eigen::Index col = 0; col < m; ++col) {
+          DF.col(col) = anderson.df[static_cast<std::size_t>(col)];
+          DX.col(col) = anderson.dx[static_cast<std::size_t>(col)];
+        }
+        const Eigen::VectorXd gamma = DF.colPivHouseholderQr().solve(fv);
+        if (gamma.allFinite()) step = fv - (DX + DF) * gamma;
+      }
+      for (int u = 0; u < n; ++u) {
+        xy.x[free_[u]] += step[u];
+        xy.y[free_[u]] += step[n + u];
+      }
+    } else {
+      for (int u = 0; u < n; ++u) {
+        xy.x[free_[u]] += dx[u];
+        xy.y[free_[u]] += dy[u];
+      }
     }
     res.history.push_back(rec);
     res.iterations = it;

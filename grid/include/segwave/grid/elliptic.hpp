@@ -62,6 +62,8 @@ struct GenerationOptions {
   /// Fast solver: a new numeric factorisation is made when the last step contracted the
   /// change by less than this factor (else the previous one is reused, chord iteration).
   double refactor_ratio = 0.7;
+  /// Fast solver: depth of the Anderson acceleration of the fixed-point iteration (0: off).
+  int anderson_depth = 4;
   std::ostream* log = nullptr;  ///< convergence record, one line per logged iteration
   int log_every = 1;            ///< log iterations 1..10 and every log_every-th after
 };

@@ -110,6 +110,7 @@ double Curve::parameter_at_arclength(double s) const {
   double lo = u0, hi = u1;
   for (int iter = 0; iter < 50; ++iter) {
     const double f = s0 + panel_length(k, u) - s;
+    if (std::abs(f) <= 1e-15 * length()) return u;
     if (f > 0) hi = u; else lo = u;
     const double sp = speed(u);
     double next = sp > 0 ? u - f / sp : 0.5 * (lo + hi);

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <algorithm>
+#include <functional>
 
 #include "segwave/grid/curve.hpp"
 #include "segwave/grid/distribution.hpp"
@@ -146,4 +148,118 @@ TEST(Distribution, OnCurve) {
   const Curve circle = make_circle({0, 0}, 1.0);
   const auto q = distribute_on_curve(circle, even_distribution(5));
   EXPECT_NEAR(q[2].x, -1.0, 1e-12);
+}
+
+// ------------------------------------------------------------------ segwave distribute
+
+#include <sstream>
+
+#include "commands.hpp"
+
+namespace {
+
+int run(const std::vector<std::string>& args, std::string& out, std::string& err) {
+  std::ostringstream o, e;
+  const int status = segwave::app::run_segwave(args, o, e);
+  out = o.str();
+  err = e.str();
+  return status;
+}
+
+std::vector<std::vector<double>> read_rows(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'i') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream f(line);
+    std::vector<double> r;
+    double v;
+    while (f >> v) r.push_back(v);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(DistributeCommand, StretchOnNacaWritesPointsWithExactSpacings) {
+  const auto dir = std::filesystem::temp_directory_path() / "segwave_test_distribute";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string out, err;
+  const auto file = (dir / "naca.csv").string();
+  ASSERT_EQ(run({"distribute", "stretch", "--kind", "vinokur", "--np", "61", "--first", "0.001", "--last", "0.02",
+                 "--curve", "naca:0012", "--chord", "2", "--out", file, "--no-png"},
+                out, err),
+            0)
+      << err;
+  const auto rows = read_rows(file);
+  ASSERT_EQ(rows.size(), 61u);
+  const double ds0 = rows[1][2] - rows[0][2], ds1 = rows[60][2] - rows[59][2];
+  EXPECT_NEAR(ds0, 0.001, 1e-12);
+  EXPECT_NEAR(ds1, 0.02, 1e-12);
+  // Points lie on the curve at the printed arc length: the TE of a 2-chord section is (2, 0).
+  EXPECT_NEAR(rows[0][3], 2.0, 1e-12);
+  EXPECT_NE(out.find("length 4.079"), std::string::npos) << out;
+}
+
+TEST(DistributeCommand, EvenOnCircleWithPicture) {
+  const auto dir = std::filesystem::temp_directory_path() / "segwave_test_distribute";
+  std::filesystem::create_directories(dir);
+  std::string out, err;
+  const auto file = (dir / "circle.txt").string();
+  std::filesystem::remove(dir / "circle.png");
+  ASSERT_EQ(run({"distribute", "even", "--np", "9", "--curve", "circle:0,0,2", "--out", file}, out, err), 0) << err;
+  const auto rows = read_rows(file);
+  ASSERT_EQ(rows.size(), 9u);
+  EXPECT_NEAR(rows[4][3], -2.0, 1e-12);  // half way round
+  EXPECT_NEAR(rows[4][4], 0.0, 1e-12);
+  // The picture is made, or skipped with a clear message when no matplotlib is available.
+  const bool png = std::filesystem::exists(dir / "circle.png");
+  EXPECT_TRUE(png || err.find("picture skipped") != std::string::npos) << err;
+  if (png) {
+    EXPECT_GT(std::filesystem::file_size(dir / "circle.png"), 10000u);
+  }
+}
+
+TEST(DistributeCommand, InvalidInputWritesNothing) {
+  const auto dir = std::filesystem::temp_directory_path() / "segwave_test_distribute_bad";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string out, err;
+  const auto file = (dir / "p.txt").string();
+  EXPECT_EQ(run({"distribute", "stretch", "--kind", "geometric", "--np", "21", "--first", "5", "--curve",
+                 "line:0,0,4,0", "--out", file},
+                out, err),
+            1);
+  EXPECT_NE(err.find("--first 5"), std::string::npos) << err;
+  EXPECT_NE(err.find("curve length 4"), std::string::npos) << err;
+  EXPECT_EQ(run({"distribute", "evalf", "--values", "0,0.5,0.4,1", "--out", file}, out, err), 1);
+  EXPECT_NE(err.find("0.4"), std::string::npos) << err;
+  EXPECT_EQ(run({"distribute", "even", "--np", "1", "--out", file}, out, err), 1);
+  EXPECT_NE(err.find("np = 1"), std::string::npos) << err;
+  {
+    std::ofstream f(dir / "rep.txt");
+    f << "0 0\n1 1\n1 1\n2 0\n";
+  }
+  EXPECT_EQ(run({"distribute", "even", "--np", "5", "--curve", "file:" + (dir / "rep.txt").string(), "--out", file}, out, err), 1);
+  EXPECT_NE(err.find("rep.txt:3"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(file));
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.png"));
+}
+
+TEST(DistributeCommand, HelpOnEachVerb) {
+  for (const std::string verb : {"even", "evalf", "zones", "stretch"}) {
+    std::string out, err;
+    EXPECT_EQ(run({"distribute", verb, "--help"}, out, err), 0) << verb;
+    EXPECT_NE(out.find("--curve"), std::string::npos) << verb << out;
+    if (verb == "stretch") {
+      EXPECT_NE(out.find("vinokur"), std::string::npos);
+    }
+    if (verb == "zones") {
+      EXPECT_NE(out.find("expand"), std::string::npos);
+    }
+  }
 }

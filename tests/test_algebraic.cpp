@@ -256,3 +256,103 @@ TEST(MultiSurface, HermiteOrthogonalAtBothBoundaries) {
   EXPECT_LT(worst1, 1e-6);
   std::printf("Hermite/Smith-Weigel: max |cos| of angle with the boundary tangent: inner %.2e, outer %.2e\n", worst0, worst1);
 }
+
+// ------------------------------------------------------------------ 3D
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "segwave/grid/algebraic3d.hpp"
+#include "segwave/postprocess/vtk3d.hpp"
+
+using segwave::grid::FrustumMapping;
+using segwave::grid::Point3;
+using segwave::grid::StructuredPoints3D;
+
+TEST(Algebraic3D, FrustumMappingAndItsInverse) {
+  FrustumMapping m;
+  m.k1 = 1.5, m.k2 = -2.0, m.k3 = 0.0;
+  m.theta1 = 0.2, m.theta2 = -0.1;
+  m.x_l = 3.0, m.y_l = 0.8, m.z_l = 0.5, m.xi0 = 0.25;
+  double worst = 0;
+  for (double xi : {0.25, 0.4, 0.77, 1.0})
+    for (double r : {0.0, 0.3, 1.0})
+      for (double zeta : {0.0, 0.5, 0.9}) {
+        const Point3 p = m.map(xi, r, zeta);
+        const Point3 back = m.inverse(p);
+        worst = std::max({worst, std::abs(back.x - xi), std::abs(back.y - r), std::abs(back.z - zeta)});
+      }
+  EXPECT_LT(worst, 1e-14);
+  const StructuredPoints3D g = segwave::grid::frustum_grid(m, 6, 5, 4);
+  ASSERT_EQ(g.x.size(), 120u);
+  // Faces are planes through the apex: r = 0 gives y = x tan(theta1); zeta = 1 gives z = x (tan theta2 + Z_L).
+  for (int i = 0; i < 6; ++i) {
+    const Point3 a = g.at(i, 0, 2), b = g.at(i, 3, 3);
+    EXPECT_NEAR(a.y, a.x * std::tan(0.2), 1e-14);
+    EXPECT_NEAR(b.z, b.x * (std::tan(-0.1) + 0.5), 1e-14);
+  }
+  EXPECT_NEAR(g.at(5, 0, 0).x, 3.0, 1e-14);  // xi = 1 -> x = X_L
+  // k1 > 0 concentrates points at small x: first spacing smaller than the last.
+  EXPECT_LT(g.at(1, 0, 0).x - g.at(0, 0, 0).x, g.at(5, 0, 0).x - g.at(4, 0, 0).x);
+}
+
+TEST(Algebraic3D, RotatedGridAndWriters) {
+  // 2D grid of a "spike-nosed" meridian: TFI of a region above the axis.
+  std::vector<Point> south, north, west, east;
+  for (int i = 0; i < 9; ++i) {
+    const double x = i / 8.0;
+    south.push_back({x, 0.05 + 0.3 * x * x});
+    north.push_back({x, 1.5});
+  }
+  for (int j = 0; j < 5; ++j) {
+    const double f = j / 4.0;
+    west.push_back({0.0, 0.05 + f * 1.45});
+    east.push_back({1.0, 0.35 + f * 1.15});
+  }
+  const StructuredPoints plane = transfinite_interpolation(south, north, west, east);
+  const StructuredPoints3D body = segwave::grid::rotate_about_axis(plane, 13, 2 * std::numbers::pi);
+  ASSERT_EQ(body.nk, 13);
+  double worst = 0;
+  for (int k = 0; k < 13; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 9; ++i) {
+        const Point3 p = body.at(i, j, k);
+        worst = std::max({worst, std::abs(std::hypot(p.y, p.z) - plane.at(i, j).y), std::abs(p.x - plane.at(i, j).x)});
+      }
+  EXPECT_LT(worst, 1e-15);
+  EXPECT_NEAR(body.at(3, 2, 12).y, plane.at(3, 2).y, 1e-14);  // the last plane closes the body
+  EXPECT_NEAR(body.at(3, 2, 3).z, plane.at(3, 2).y, 1e-14);   // 90 degrees
+  StructuredPoints bad = plane;
+  bad.y[7] = -0.5;
+  try {
+    (void)segwave::grid::rotate_about_axis(bad, 5, 1.0);
+    FAIL();
+  } catch (const segwave::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("-0.5"), std::string::npos) << e.what();
+  }
+
+  const auto dir = std::filesystem::temp_directory_path() / "segwave_test_3d";
+  std::filesystem::create_directories(dir);
+  const FrustumMapping m;
+  const std::vector<StructuredPoints3D> blocks{body, segwave::grid::frustum_grid(m, 3, 2, 2)};
+  segwave::grid::write_plot3d_3d(dir / "grid.xyz", blocks);
+  std::ifstream in(dir / "grid.xyz");
+  int nb = 0, ni = 0, nj = 0, nk = 0, ni2 = 0, nj2 = 0, nk2 = 0;
+  in >> nb >> ni >> nj >> nk >> ni2 >> nj2 >> nk2;
+  EXPECT_EQ(nb, 2);
+  EXPECT_EQ(ni * nj * nk, 9 * 5 * 13);
+  EXPECT_EQ(ni2 * nj2 * nk2, 12);
+  std::vector<double> values;
+  double v;
+  while (in >> v) values.push_back(v);
+  ASSERT_EQ(values.size(), 3u * (585 + 12));
+  EXPECT_DOUBLE_EQ(values[585 + 7], body.y[7]);      // block 1: x then y
+  EXPECT_DOUBLE_EQ(values[3 * 585 + 12 + 5], blocks[1].y[5]);  // block 2 y
+  segwave::postprocess::write_vts_3d(dir / "body.vts", body, {{"radius", std::vector<double>(585, 1.0)}});
+  std::ifstream vts(dir / "body.vts");
+  std::stringstream text;
+  text << vts.rdbuf();
+  EXPECT_NE(text.str().find("WholeExtent=\"0 8 0 4 0 12\""), std::string::npos);
+  EXPECT_NE(text.str().find("Name=\"radius\""), std::string::npos);
+}

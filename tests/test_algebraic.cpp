@@ -356,3 +356,49 @@ TEST(Algebraic3D, RotatedGridAndWriters) {
   EXPECT_NE(text.str().find("WholeExtent=\"0 8 0 4 0 12\""), std::string::npos);
   EXPECT_NE(text.str().find("Name=\"radius\""), std::string::npos);
 }
+
+// ------------------------------------------------------------------ the runnable case
+
+#include "algebraic_command.hpp"
+
+TEST(AlgebraicTransitionCase, InputReproducesTheSeedExample) {
+  CLI::App app{"test"};
+  const auto sub = segwave::app::add_algebraic_command(app);
+  const auto dir = std::filesystem::path(SEGWAVE_BINARY_DIR) / "cases" / "algebraic_transition";
+  const std::string input = std::string(SEGWAVE_SOURCE_DIR) + "/cases/algebraic_transition/input.toml";
+  std::vector<std::string> args{"--no-png", dir.string(), "--out", input, "--input", "algebraic"};  // reversed
+  app.parse(args);
+  std::ostringstream out, err;
+  ASSERT_EQ(sub.run(out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("P(r = 4.5, t = 0) = (-1.0884, 0.9634)"), std::string::npos) << out.str();
+  // The case grid equals the library's example grid (the input is the seed's surfaces).
+  const StructuredPoints ref = cartesian_polar_example(9, 21);
+  std::ifstream csv(dir / "grid.csv");
+  std::string line;
+  std::getline(csv, line);
+  double worst = 0;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream f(line);
+    int i, j;
+    double r, x, y;
+    f >> i >> j >> r >> x >> y;
+    worst = std::max({worst, std::abs(x - ref.at(i, j).x), std::abs(y - ref.at(i, j).y)});
+    ++rows;
+  }
+  EXPECT_EQ(rows, 189);
+  EXPECT_LT(worst, 1e-13);
+  // Table 1 as written by the case: mesh index 18 (r = 5.25): k = 5, G_5 = .72, G_6 = .06.
+  std::ifstream table(dir / "blending.txt");
+  std::string row18;
+  for (int k = 0; k <= 18; ++k) std::getline(table, row18);
+  std::istringstream f(row18);
+  int index, k;
+  double r, gk, gk1;
+  f >> index >> r >> k >> gk >> gk1;
+  EXPECT_EQ(index, 18);
+  EXPECT_EQ(k, 5);
+  EXPECT_DOUBLE_EQ(gk, 0.72);
+  EXPECT_DOUBLE_EQ(gk1, 0.06);
+}

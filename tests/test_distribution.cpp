@@ -121,7 +121,7 @@ TEST(Distribution, ZonesTileAndFollowTheirKinds) {
   EXPECT_NEAR(ds[1] / ds[0], 1.2, 1e-12);
   EXPECT_NEAR(ds[20], 0.02, 1e-15);
   EXPECT_NEAR(ds[49] / ds[48], 1 / 1.1, 1e-12);
-  const auto dir = std::filesystem::temp_directory_path() / "segwave_test_dist";
+  const auto dir = std::filesystem::temp_directory_path() / "segwave_test_dist_zones";
   std::filesystem::create_directories(dir);
   {
     std::ofstream f(dir / "zones.txt");
@@ -206,7 +206,7 @@ TEST(DistributeCommand, StretchOnNacaWritesPointsWithExactSpacings) {
 }
 
 TEST(DistributeCommand, EvenOnCircleWithPicture) {
-  const auto dir = std::filesystem::temp_directory_path() / "segwave_test_distribute";
+  const auto dir = std::filesystem::temp_directory_path() / "segwave_test_distribute_circle";
   std::filesystem::create_directories(dir);
   std::string out, err;
   const auto file = (dir / "circle.txt").string();

@@ -263,3 +263,13 @@ TEST(DistributeCommand, HelpOnEachVerb) {
     }
   }
 }
+
+#include "segwave/postprocess/plot.hpp"
+
+TEST(PlotHelper, MissingScriptIsSkippedWithAMessage) {
+  EXPECT_FALSE(segwave::postprocess::find_script("no_such_script.py").has_value());
+  EXPECT_TRUE(segwave::postprocess::find_script("plot_distribution.py").has_value());
+  const auto r = segwave::postprocess::run_plot_script("no_such_script.py", {"a"});
+  EXPECT_FALSE(r.made);
+  EXPECT_NE(r.message.find("picture skipped"), std::string::npos) << r.message;
+}

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "algebraic_command.hpp"
 #include "commands.hpp"
 #include "segwave/grid/error.hpp"
 
@@ -21,6 +22,7 @@ int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::os
   std::vector<Subcommand> subs;
   subs.push_back(add_grid_command(app));
   subs.push_back(add_distribute_command(app));
+  subs.push_back(add_algebraic_command(app));
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);

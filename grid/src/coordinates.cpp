@@ -3,31 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "segwave/grid/algebraic.hpp"
 #include "segwave/grid/error.hpp"
 
 namespace segwave::grid {
 namespace {
 
 // Transfinite (Coons) interpolation of one segment from its four boundary lines,
-// given as accessors of local (i, j) on the boundary.
+// given as an accessor of local (i, j) on the boundary.
 template <class Boundary>
 void coons(int il, int jl, const Boundary& b, std::vector<double>& x, std::vector<double>& y) {
-  x.assign(static_cast<std::size_t>(il * jl), 0.0);
-  y.assign(x.size(), 0.0);
-  const Point p00 = b(0, 0), p10 = b(il - 1, 0), p01 = b(0, jl - 1), p11 = b(il - 1, jl - 1);
-  for (int j = 0; j < jl; ++j) {
-    const double t = static_cast<double>(j) / (jl - 1);
-    const Point w = b(0, j), e = b(il - 1, j);
-    for (int i = 0; i < il; ++i) {
-      const double s = static_cast<double>(i) / (il - 1);
-      const Point so = b(i, 0), no = b(i, jl - 1);
-      const std::size_t k = static_cast<std::size_t>(j * il + i);
-      x[k] = (1 - s) * w.x + s * e.x + (1 - t) * so.x + t * no.x -
-             ((1 - s) * (1 - t) * p00.x + s * (1 - t) * p10.x + (1 - s) * t * p01.x + s * t * p11.x);
-      y[k] = (1 - s) * w.y + s * e.y + (1 - t) * so.y + t * no.y -
-             ((1 - s) * (1 - t) * p00.y + s * (1 - t) * p10.y + (1 - s) * t * p01.y + s * t * p11.y);
-    }
+  std::vector<Point> south, north, west, east;
+  for (int i = 0; i < il; ++i) {
+    south.push_back(b(i, 0));
+    north.push_back(b(i, jl - 1));
   }
+  for (int j = 0; j < jl; ++j) {
+    west.push_back(b(0, j));
+    east.push_back(b(il - 1, j));
+  }
+  StructuredPoints p = transfinite_interpolation(south, north, west, east);
+  x = std::move(p.x);
+  y = std::move(p.y);
 }
 
 }  // namespace

@@ -1,0 +1,108 @@
+#pragma once
+/// The free-surface initial-value problem on fixed x stations (semi-Lagrangian in y),
+/// body frame of DESIGN.md: stream U(t) in +x, gravity g in -y, still water y = 0.
+///
+///   eta_t   = W (1 + eta_x^2) - (U + phi_s,x) eta_x                     - nu(x) eta
+///   phi_s,t = -U phi_s,x - phi_s,x^2 / 2 - g eta + W^2 (1 + eta_x^2) / 2 - nu(x) phi_s
+///
+/// W = phi_y at the surface comes from a SurfaceSolver (the Dirichlet-to-Neumann step:
+/// for the full problem, move the free-surface side, regenerate the grid, solve Laplace
+/// with phi = phi_s on it, differentiate). nu is the damping of the numerical beaches.
+/// Units: SI (m, s, m/s) unless a case scales them; eta, x in metres.
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace segwave::coupling {
+
+/// Everything that evolves. x is fixed and strictly increasing.
+struct FreeSurfaceState {
+  double time = 0.0;
+  long step = 0;
+  std::vector<double> x;      ///< stations (m)
+  std::vector<double> eta;    ///< elevation (m)
+  std::vector<double> phi_s;  ///< surface potential (m^2/s)
+  double circulation = 0.0;   ///< Gamma of a lifting body (m^2/s), set by the surface solver
+  std::vector<double> wake_jump;  ///< [phi] along the wake cut, carried by the surface solver
+};
+
+/// What a flow solve returns besides W.
+struct SurfaceFlow {
+  std::vector<double> w;      ///< phi_y at every station (m/s)
+  double circulation = 0.0;   ///< after the Kutta condition
+  double lift = 0.0;          ///< force per unit span / (rho), +y (m^3/s^2)
+  double drag = 0.0;          ///< force per unit span / (rho), +x (wave resistance)
+};
+
+/// The Dirichlet-to-Neumann step. Implementations may keep warm-start state (grid,
+/// factorisations) between calls; `solve` must not change `state`.
+class SurfaceSolver {
+ public:
+  virtual ~SurfaceSolver() = default;
+  virtual SurfaceFlow solve(const FreeSurfaceState& state, double U) = 0;
+};
+
+/// Numerical beach: nu(x) = strength * ((x - start) / (end - start))^2 inside [start, end]
+/// (start > end for an upstream beach, growing towards the upstream end), 0 outside.
+struct DampingZone {
+  double start = 0.0;
+  double end = 0.0;
+  double strength = 0.0;  ///< 1/s
+  double nu(double x) const;
+};
+
+struct FreeSurfaceParameters {
+  double gravity = 9.81;
+  std::function<double(double)> speed = [](double) { return 0.0; };  ///< U(t)
+  std::vector<DampingZone> beaches;
+  int filter_every = 0;          ///< apply the 5-point smoothing filter every N steps (0: never)
+  double max_slope = 1.0;        ///< |eta_x| above this stops the run (breaking / multi-valued)
+};
+
+/// U(t) for an impulsive start (U0 for t > 0) or a half-cosine ramp over `ramp` seconds.
+std::function<double(double)> speed_history(double U0, double ramp);
+
+/// d/dx on the stations: second-order three-point formula on the non-uniform stations,
+/// one-sided second order at both ends.
+std::vector<double> derivative(const std::vector<double>& x, const std::vector<double>& f);
+
+/// Longuet-Higgins & Cokelet 5-point filter (removes the saw-tooth mode exactly), end
+/// points and their neighbours left as they are.
+void smooth5(std::vector<double>& f);
+
+/// The largest stable RK4 step for the stations: min of the gravity-wave limit
+/// 2.8 / sqrt(g pi / dx) and the advection limit 2.8 dx / (pi U), times `courant`.
+double stable_time_step(const std::vector<double>& x, double g, double U_max, double courant = 0.5);
+
+/// Right-hand side (eta_t, phi_s_t) for a given W.
+void free_surface_rhs(const FreeSurfaceState& s, const std::vector<double>& w, double U,
+                      const FreeSurfaceParameters& p, std::vector<double>& eta_t, std::vector<double>& phi_t);
+
+/// Energy per unit span / rho of the linearised problem in a closed tank:
+/// 1/2 int (g eta^2 + phi_s W) dx, trapezoidal rule.
+double wave_energy(const FreeSurfaceState& s, const std::vector<double>& w, double g);
+
+/// Classical RK4 in time; every stage asks the SurfaceSolver for W at the stage's surface.
+class FreeSurfaceIntegrator {
+ public:
+  FreeSurfaceIntegrator(SurfaceSolver& solver, FreeSurfaceParameters parameters);
+
+  /// Advances `state` by dt. On a non-finite value or a slope beyond max_slope it throws
+  /// NumericalError and leaves `state` at its value before the step (the last good state).
+  SurfaceFlow step(FreeSurfaceState& state, double dt);
+
+  const FreeSurfaceParameters& parameters() const { return p_; }
+
+ private:
+  SurfaceSolver* solver_;
+  FreeSurfaceParameters p_;
+};
+
+/// Checkpoints: full-precision text, readable by read_checkpoint; resuming from one
+/// continues the run as if uninterrupted (given the same solver state).
+void write_checkpoint(const std::filesystem::path& file, const FreeSurfaceState& state);
+FreeSurfaceState read_checkpoint(const std::filesystem::path& file);
+
+}  // namespace segwave::coupling

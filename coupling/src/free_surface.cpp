@@ -1,0 +1,210 @@
+#include "segwave/coupling/free_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "segwave/grid/error.hpp"
+
+namespace segwave::coupling {
+
+double DampingZone::nu(double xx) const {
+  const double len = end - start;
+  if (len == 0.0) return 0.0;
+  const double t = (xx - start) / len;
+  return (t > 0.0 && t <= 1.0) ? strength * t * t : 0.0;
+}
+
+std::function<double(double)> speed_history(double U0, double ramp) {
+  if (ramp <= 0.0) return [U0](double t) { return t > 0.0 ? U0 : 0.0; };
+  return [U0, ramp](double t) {
+    if (t <= 0.0) return 0.0;
+    if (t >= ramp) return U0;
+    return 0.5 * U0 * (1.0 - std::cos(std::numbers::pi * t / ramp));
+  };
+}
+
+std::vector<double> derivative(const std::vector<double>& x, const std::vector<double>& f) {
+  const std::size_t n = x.size();
+  SEGWAVE_REQUIRE(n >= 3 && f.size() == n, "derivative: need at least 3 stations and one value per station");
+  std::vector<double> d(n);
+  for (std::size_t j = 1; j + 1 < n; ++j) {
+    const double h0 = x[j] - x[j - 1], h1 = x[j + 1] - x[j];
+    d[j] = (-h1 * h1 * f[j - 1] + (h1 * h1 - h0 * h0) * f[j] + h0 * h0 * f[j + 1]) / (h0 * h1 * (h0 + h1));
+  }
+  auto one_sided = [&](std::size_t a, std::size_t b, std::size_t c) {
+    // second-order derivative at x[a] from x[a], x[b], x[c]
+    const double h1 = x[b] - x[a], h2 = x[c] - x[a];
+    return (-(h1 + h2) / (h1 * h2)) * f[a] + (h2 / (h1 * (h2 - h1))) * f[b] - (h1 / (h2 * (h2 - h1))) * f[c];
+  };
+  d[0] = one_sided(0, 1, 2);
+  d[n - 1] = one_sided(n - 1, n - 2, n - 3);
+  return d;
+}
+
+void smooth5(std::vector<double>& f) {
+  const std::size_t n = f.size();
+  if (n < 5) return;
+  std::vector<double> g(f);
+  for (std::size_t j = 2; j + 2 < n; ++j)
+    g[j] = (-f[j - 2] + 4.0 * f[j - 1] + 10.0 * f[j] + 4.0 * f[j + 1] - f[j + 2]) / 16.0;
+  f.swap(g);
+}
+
+double stable_time_step(const std::vector<double>& x, double g, double U_max, double courant) {
+  double dx = 1e300;
+  for (std::size_t j = 1; j < x.size(); ++j) dx = std::min(dx, x[j] - x[j - 1]);
+  SEGWAVE_REQUIRE(dx > 0 && dx < 1e300, "free-surface stations must be strictly increasing");
+  double dt = 2.8 / std::sqrt(g * std::numbers::pi / dx);
+  if (U_max > 0) dt = std::min(dt, 2.8 * dx / (std::numbers::pi * U_max));
+  return courant * dt;
+}
+
+void free_surface_rhs(const FreeSurfaceState& s, const std::vector<double>& w, double U,
+                      const FreeSurfaceParameters& p, std::vector<double>& eta_t, std::vector<double>& phi_t) {
+  const std::size_t n = s.x.size();
+  const auto ex = derivative(s.x, s.eta);
+  const auto px = derivative(s.x, s.phi_s);
+  eta_t.resize(n);
+  phi_t.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double q = 1.0 + ex[j] * ex[j];
+    double nu = 0.0;
+    for (const DampingZone& z : p.beaches) nu += z.nu(s.x[j]);
+    eta_t[j] = w[j] * q - (U + px[j]) * ex[j] - nu * s.eta[j];
+    phi_t[j] = -U * px[j] - 0.5 * px[j] * px[j] - p.gravity * s.eta[j] + 0.5 * w[j] * w[j] * q - nu * s.phi_s[j];
+  }
+}
+
+double wave_energy(const FreeSurfaceState& s, const std::vector<double>& w, double g) {
+  double e = 0.0;
+  for (std::size_t j = 1; j < s.x.size(); ++j) {
+    const double a = g * s.eta[j - 1] * s.eta[j - 1] + s.phi_s[j - 1] * w[j - 1];
+    const double b = g * s.eta[j] * s.eta[j] + s.phi_s[j] * w[j];
+    e += 0.25 * (a + b) * (s.x[j] - s.x[j - 1]);
+  }
+  return e;
+}
+
+FreeSurfaceIntegrator::FreeSurfaceIntegrator(SurfaceSolver& solver, FreeSurfaceParameters parameters)
+    : solver_(&solver), p_(std::move(parameters)) {}
+
+namespace {
+
+void check_stage(const FreeSurfaceState& s, const FreeSurfaceParameters& p, const char* where) {
+  const auto ex = derivative(s.x, s.eta);
+  for (std::size_t j = 0; j < s.x.size(); ++j) {
+    if (!std::isfinite(s.eta[j]) || !std::isfinite(s.phi_s[j])) {
+      std::ostringstream m;
+      m << "free surface: non-finite value at x = " << s.x[j] << " (" << where << ", t = " << s.time << ")";
+      throw NumericalError(m.str());
+    }
+    if (std::abs(ex[j]) > p.max_slope) {
+      std::ostringstream m;
+      m << "free surface: slope |eta_x| = " << std::abs(ex[j]) << " at x = " << s.x[j] << " exceeds the limit "
+        << p.max_slope << " (" << where << ", t = " << s.time
+        << "): the wave is breaking or the surface is no longer single-valued";
+      throw NumericalError(m.str());
+    }
+  }
+}
+
+}  // namespace
+
+SurfaceFlow FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
+  SEGWAVE_REQUIRE(dt > 0, "time step dt = " << dt << " must be positive");
+  const std::size_t n = state.x.size();
+  SEGWAVE_REQUIRE(state.eta.size() == n && state.phi_s.size() == n,
+                  "free-surface state: " << n << " stations but " << state.eta.size() << " eta and "
+                                         << state.phi_s.size() << " phi_s values");
+  const double t0 = state.time;
+  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
+  static constexpr double b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
+  FreeSurfaceState stage = state;
+  std::vector<double> eta_acc(state.eta), phi_acc(state.phi_s), et, pt;
+  SurfaceFlow first;
+  for (int k = 0; k < 4; ++k) {
+    stage.time = t0 + c[k] * dt;
+    const double U = p_.speed(stage.time);
+    SurfaceFlow flow = solver_->solve(stage, U);
+    SEGWAVE_REQUIRE(flow.w.size() == n, "surface solver returned " << flow.w.size() << " values for " << n << " stations");
+    if (k == 0) first = flow;
+    free_surface_rhs(stage, flow.w, U, p_, et, pt);
+    for (std::size_t j = 0; j < n; ++j) {
+      eta_acc[j] += dt * b[k] * et[j];
+      phi_acc[j] += dt * b[k] * pt[j];
+    }
+    if (k < 3) {
+      for (std::size_t j = 0; j < n; ++j) {
+        stage.eta[j] = state.eta[j] + dt * c[k + 1] * et[j];
+        stage.phi_s[j] = state.phi_s[j] + dt * c[k + 1] * pt[j];
+      }
+      stage.circulation = flow.circulation;
+      check_stage(stage, p_, "Runge-Kutta stage");
+    }
+  }
+  FreeSurfaceState next = state;
+  next.eta = std::move(eta_acc);
+  next.phi_s = std::move(phi_acc);
+  next.time = t0 + dt;
+  next.step = state.step + 1;
+  next.circulation = first.circulation;
+  if (p_.filter_every > 0 && next.step % p_.filter_every == 0) {
+    smooth5(next.eta);
+    smooth5(next.phi_s);
+  }
+  check_stage(next, p_, "end of step");
+  state = std::move(next);  // only now: a failed step leaves the last good state
+  return first;
+}
+
+void write_checkpoint(const std::filesystem::path& file, const FreeSurfaceState& s) {
+  const auto tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    SEGWAVE_REQUIRE(out, "cannot open " << tmp << " for writing");
+    out << std::hexfloat;
+    out << "segwave-checkpoint 1\n" << s.time << ' ' << s.step << ' ' << s.circulation << '\n';
+    out << s.x.size() << '\n';
+    for (std::size_t j = 0; j < s.x.size(); ++j) out << s.x[j] << ' ' << s.eta[j] << ' ' << s.phi_s[j] << '\n';
+    out << s.wake_jump.size() << '\n';
+    for (double v : s.wake_jump) out << v << '\n';
+    SEGWAVE_REQUIRE(out.good(), "error writing " << tmp);
+  }
+  std::filesystem::rename(tmp, file);  // a checkpoint is either complete or absent
+}
+
+FreeSurfaceState read_checkpoint(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  SEGWAVE_REQUIRE(in, "cannot open checkpoint " << file.string());
+  std::string magic, version;
+  in >> magic >> version;
+  SEGWAVE_REQUIRE(magic == "segwave-checkpoint" && version == "1", file.string() << ": not a segwave checkpoint");
+  // operator>> does not parse hexfloat portably: read tokens and use strtod.
+  auto real = [&](const char* what) {
+    std::string tok;
+    SEGWAVE_REQUIRE(in >> tok, file.string() << ": missing " << what);
+    char* end = nullptr;
+    const double v = std::strtod(tok.c_str(), &end);
+    SEGWAVE_REQUIRE(end && *end == '\0', file.string() << ": '" << tok << "' is not a number (" << what << ")");
+    return v;
+  };
+  FreeSurfaceState s;
+  s.time = real("time");
+  s.step = static_cast<long>(real("step"));
+  s.circulation = real("circulation");
+  const auto n = static_cast<std::size_t>(real("number of stations"));
+  for (std::size_t j = 0; j < n; ++j) {
+    s.x.push_back(real("x"));
+    s.eta.push_back(real("eta"));
+    s.phi_s.push_back(real("phi_s"));
+  }
+  const auto m = static_cast<std::size_t>(real("number of wake values"));
+  for (std::size_t j = 0; j < m; ++j) s.wake_jump.push_back(real("wake jump"));
+  return s;
+}
+
+}  // namespace segwave::coupling

@@ -1,0 +1,136 @@
+// Regression tests of the seed's example meshes under cases/ (issue 4): each case runs
+// through the `segwave grid` command in-process; the quality figures it asserts are the
+// ones recorded in the case README (tolerances stated there and here).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "segwave/grid/deck.hpp"
+#include "segwave/grid/plot3d.hpp"
+#include "segwave/grid/spec.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using segwave::grid::Plot3dBlock;
+using segwave::grid::Side;
+
+fs::path case_file(const std::string& rel) { return fs::path(SEGWAVE_SOURCE_DIR) / "cases" / rel; }
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("segwave_test_cases_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+struct CaseRun {
+  int status = -1;
+  std::string out, err;
+  nlohmann::json quality;
+  std::vector<Plot3dBlock> blocks;
+};
+
+CaseRun run_grid(const std::vector<std::string>& args, const fs::path& out_dir) {
+  CaseRun r;
+  std::ostringstream out, err;
+  std::vector<std::string> a = args;
+  a.push_back("--out");
+  a.push_back(out_dir.string());
+  r.status = segwave::app::run_segwave(a, out, err);
+  r.out = out.str();
+  r.err = err.str();
+  if (r.status == 0) {
+    std::ifstream q(out_dir / "quality.json");
+    r.quality = nlohmann::json::parse(q);
+    r.blocks = segwave::grid::read_plot3d(out_dir / "grid.xyz");
+  }
+  return r;
+}
+
+/// Asserts the common figures of a case run: exit 0, converged, no folded cell, and the
+/// overall quality figures within a relative tolerance of the README values.
+void expect_case(const CaseRun& r, double min_jacobian, double max_skew_deg, double max_growth, double rel_tol) {
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(r.quality["converged"].get<bool>());
+  const auto& o = r.quality["overall"];
+  EXPECT_EQ(o["folded_cells"].get<int>(), 0);
+  EXPECT_NEAR(o["min_jacobian"].get<double>(), min_jacobian, rel_tol * min_jacobian);
+  EXPECT_NEAR(o["max_skew_deg"].get<double>(), max_skew_deg, rel_tol * max_skew_deg);
+  EXPECT_NEAR(o["max_growth_ratio"].get<double>(), max_growth, rel_tol * max_growth);
+}
+
+/// Point k along a side of a block, in normal order.
+std::pair<double, double> side_point(const Plot3dBlock& b, Side side, int k) {
+  int i = 0, j = 0;
+  switch (side) {
+    case Side::East: i = b.ni - 1; j = k; break;
+    case Side::North: i = k; j = b.nj - 1; break;
+    case Side::West: i = 0; j = k; break;
+    case Side::South: i = k; j = 0; break;
+  }
+  const auto at = static_cast<std::size_t>(j * b.ni + i);
+  return {b.x[at], b.y[at]};
+}
+
+double max_displacement(const std::vector<Plot3dBlock>& a, const std::vector<Plot3dBlock>& b) {
+  double m = 0.0;
+  for (std::size_t s = 0; s < a.size(); ++s)
+    for (std::size_t k = 0; k < a[s].x.size(); ++k)
+      m = std::max(m, std::hypot(a[s].x[k] - b[s].x[k], a[s].y[k] - b[s].y[k]));
+  return m;
+}
+
+// ---- Mesh 1 / Mesh 2 (seed Appendix A, rebuilt) -------------------------------------
+
+TEST(Mesh1Mesh2, InitialRunThenRestartWithControlModifications) {
+  const fs::path d1 = fresh_dir("mesh1"), d2 = fresh_dir("mesh2");
+  const CaseRun m1 = run_grid({"grid", case_file("mesh1/mesh1.inp").string()}, d1);
+  // README: min J 1.2532e-3, max skew 58.40 deg, max growth 2.364, 30 iterations (+-1 %).
+  expect_case(m1, 1.2532e-3, 58.40, 2.364, 0.01);
+  EXPECT_EQ(m1.quality["iterations"].get<int>(), 30);
+  ASSERT_EQ(m1.blocks.size(), 8u);
+
+  const CaseRun m2 = run_grid({"grid", "--restart", (d1 / "restart.sgw").string(),
+                           case_file("mesh1/mesh2_mods.inp").string()},
+                          d2);
+  // README: min J 1.2543e-3, max skew 48.27 deg, max growth 2.415, 26 iterations.
+  expect_case(m2, 1.2543e-3, 48.27, 2.415, 0.01);
+  EXPECT_NE(m2.out.find("16 control modification card(s)"), std::string::npos) << m2.out;
+  // The control cards change the interior grid (README: max point displacement 0.2238).
+  const double moved = max_displacement(m1.blocks, m2.blocks);
+  EXPECT_NEAR(moved, 0.2238, 0.005);
+  // ... but every fixed side is bit-identical to the deck's data in both runs.
+  const auto deck = segwave::grid::read_deck(case_file("mesh1/mesh1.inp"));
+  int n_fixed = 0;
+  for (const auto& seg : deck.spec.segments)
+    for (Side side : segwave::grid::all_sides) {
+      const auto& sd = seg.side(side);
+      if (!sd.fixed()) continue;
+      for (int k = 0; k < static_cast<int>(sd.points.size()); ++k) {
+        const auto& blk1 = m1.blocks[static_cast<std::size_t>(seg.number - 1)];
+        const auto& blk2 = m2.blocks[static_cast<std::size_t>(seg.number - 1)];
+        const auto p1 = side_point(blk1, side, k), p2 = side_point(blk2, side, k);
+        ASSERT_EQ(p1.first, sd.points[static_cast<std::size_t>(k)].x);
+        ASSERT_EQ(p1.second, sd.points[static_cast<std::size_t>(k)].y);
+        ASSERT_EQ(p2.first, p1.first);
+        ASSERT_EQ(p2.second, p1.second);
+        ++n_fixed;
+      }
+    }
+  EXPECT_EQ(n_fixed, 8 * 2 * 10);
+  // The restart file of Mesh 2 carries the modified controls.
+  std::ifstream rs(d2 / "restart.sgw");
+  std::stringstream text;
+  text << rs.rdbuf();
+  EXPECT_NE(text.str().find("\n4 1 0 0 1 4\n"), std::string::npos);
+}
+
+}  // namespace

@@ -71,7 +71,9 @@ class Reader {
 
  private:
   const Token& next(const std::string& what) {
-    if (done()) throw InputError(source_, {source_ + ": the deck ends where " + what + " was expected"});
+    if (done())
+      throw InputError(source_, {source_ + ":" + std::to_string(line()) + ": the deck ends (after this line) where " +
+                                 what + " was expected"});
     return t_[k_++];
   }
   std::vector<Token> t_;
@@ -133,7 +135,9 @@ Deck parse_deck(std::string_view text, const std::string& source) {
                        " is not a side (1 East, 2 North, 3 West, 4 South)" +
                        (c > 0 ? "; was the previous side's boundary data longer or shorter than its IL/JL?" : ""));
       if (seen[nsid - 1])
-        r.fail(ln, side_label(seg.number, static_cast<Side>(nsid)) + " is defined twice");
+        r.fail(ln, side_label(seg.number, static_cast<Side>(nsid)) +
+                       " is defined twice (is a card (3) of this segment missing, or was the previous side's "
+                       "boundary data longer or shorter than its IL/JL?)");
       seen[nsid - 1] = true;
       const Side side = static_cast<Side>(nsid);
       const std::string here = side_label(seg.number, side);

@@ -110,9 +110,9 @@ TEST(DeckErrors, DataCountNotMatchingIlNamesTheSegmentAndSide) {
   auto L = mesh1_lines();
   L.erase(L.begin() + 9);  // one of the 10 North points of segment 1 (line 10)
   const auto f = run_bad_deck("count", L);
-  // The West card (3) is swallowed as the 10th point; the South card then parses as a
-  // card (3) and the data of South is read where the 4th card (3) stands.
-  expect_error(f, "count.inp:", {"segment 1", "longer or shorter than its IL/JL"});
+  // The West card (3) "3 0 8 1 0 0" gives the 10th point (3, 0); then "8" is read as
+  // NSID of the third card (3), at line 14: the hint names North, the short side.
+  expect_error(f, "count.inp:14:", {"segment 1", "boundary data of segment 1, side 2 (North) longer or shorter"});
 }
 
 TEST(DeckErrors, MatchToASideWithAnotherNumberOfPoints) {

@@ -126,6 +126,7 @@ Deck parse_deck(std::string_view text, const std::string& source) {
       r.fail(seg.line, "segment " + std::to_string(seg.number) + ": IL = " + std::to_string(seg.il) +
                            ", JL = " + std::to_string(seg.jl) + " (each must be 3 or more)");
     std::array<bool, 4> seen{false, false, false, false};
+    std::string previous;  // label of the side read before, for count-mismatch hints
     for (int c = 0; c < 4; ++c) {
       const int ln = r.line();
       const std::string card3 = "card (3) " + std::to_string(c + 1) + " of 4 of segment " + std::to_string(seg.number);
@@ -133,7 +134,8 @@ Deck parse_deck(std::string_view text, const std::string& source) {
       if (nsid < 1 || nsid > 4)
         r.fail(ln, "segment " + std::to_string(seg.number) + ": NSID = " + std::to_string(nsid) +
                        " is not a side (1 East, 2 North, 3 West, 4 South)" +
-                       (c > 0 ? "; was the previous side's boundary data longer or shorter than its IL/JL?" : ""));
+                       (c > 0 ? "; was the boundary data of " + previous + " longer or shorter than its IL/JL?"
+                              : std::string()));
       if (seen[nsid - 1])
         r.fail(ln, side_label(seg.number, static_cast<Side>(nsid)) +
                        " is defined twice (is a card (3) of this segment missing, or was the previous side's "
@@ -143,6 +145,7 @@ Deck parse_deck(std::string_view text, const std::string& source) {
       const std::string here = side_label(seg.number, side);
       SideSpec& sd = seg.side(side);
       sd.line = ln;
+      previous = here;
       sd.ntyp = r.integer("NTYP of " + here);
       sd.mseg = r.integer("MSEG of " + here);
       sd.msid = r.integer("MSID of " + here);

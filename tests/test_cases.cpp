@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "segwave/grid/deck.hpp"
+#include "segwave/grid/linking.hpp"
 #include "segwave/grid/plot3d.hpp"
 #include "segwave/grid/spec.hpp"
 
@@ -131,6 +132,30 @@ TEST(Mesh1Mesh2, InitialRunThenRestartWithControlModifications) {
   std::stringstream text;
   text << rs.rdbuf();
   EXPECT_NE(text.str().find("\n4 1 0 0 1 4\n"), std::string::npos);
+}
+
+// ---- Example 4: foil in a rectangular region, five-sided cells ------------------------
+
+TEST(FoilInRectangle, ConvergesWithFourPentagonJunctions) {
+  const fs::path deck = case_file("foil_in_rectangle/foil_in_rectangle.inp");
+  // The topology: 12 segments, four junctions of five segment corners -> pentagon cells.
+  const auto spec = segwave::grid::read_deck(deck).spec;
+  ASSERT_EQ(spec.n_segments(), 12);
+  const auto linking = segwave::grid::Linking::build(spec);
+  ASSERT_EQ(linking.junction_polygons().size(), 4u);
+  for (const auto& poly : linking.junction_polygons()) EXPECT_EQ(poly.size(), 5u);
+  EXPECT_EQ(linking.ghosts().size(), 20u);
+
+  const CaseRun r = run_grid({"grid", deck.string()}, fresh_dir("foil_in_rectangle"));
+  // README: 25 iterations, 600 cells, min J 6.294e-6 (the cell at the closed trailing
+  // edge), max skew 82.76 deg, max growth 5.642 (+-1 %).
+  expect_case(r, 6.294e-6, 82.76, 5.642, 0.01);
+  EXPECT_EQ(r.quality["iterations"].get<int>(), 25);
+  EXPECT_EQ(r.quality["irregular_junctions"].get<int>(), 4);
+  EXPECT_EQ(r.quality["overall"]["cells"].get<int>(), 600);
+  // The ring segments (1-4) wrap the foil with near-orthogonal cells away from the TE:
+  // segment 2 (upper surface) max skew 17.75 deg (README).
+  EXPECT_NEAR(r.quality["segments"][1]["max_skew_deg"].get<double>(), 17.75, 0.2);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
     /usr/bin/python3 plot_grid.py RUN_DIR [--prefix NAME] [--out DIR] [--title TEXT]
                                           [--zoom XMIN XMAX YMIN YMAX] [--columns N]
+                                          [--layout "s:col:row ..."]
 
 RUN_DIR holds grid.xyz (formatted 2D multi-block Plot3D, one block per segment) and
 restart.sgw (its deck part gives the topology: side types, matches). Writes
@@ -185,18 +186,32 @@ def side_anchor(rect, side):
     return {1: (x0 + w, y0 + h / 2), 2: (x0 + w / 2, y0 + h), 3: (x0, y0 + h / 2), 4: (x0 + w / 2, y0)}[side]
 
 
-def plot_computational(segs, path, title, columns):
+def parse_layout(text):
+    """'s:col:row s:col:row ...' -> {segment 0-based: (col, row)} (rows count upwards)."""
+    out = {}
+    for item in (text or "").split():
+        s, c, r = item.split(":")
+        out[int(s) - 1] = (float(c), float(r))
+    return out
+
+
+def plot_computational(segs, path, title, columns, layout=None):
     n = len(segs)
     ncol = columns or max(1, math.ceil(math.sqrt(n)))
     scale = 1.0 / max(max(s["il"], s["jl"]) for s in segs)
     cell_w = max(s["il"] for s in segs) * scale * 1.8
     cell_h = max(s["jl"] for s in segs) * scale * 1.8
     rects = []
+    layout = layout or {}
     for k, s in enumerate(segs):
         r, c = divmod(k, ncol)
         w, h = s["il"] * scale, s["jl"] * scale
+        if k in layout:
+            c, r = layout[k][0], -layout[k][1]
         rects.append((c * cell_w, -r * cell_h, w, h))
-    fig, ax = plt.subplots(figsize=(2.6 * ncol + 1, 2.4 * math.ceil(n / ncol) + 1))
+    ncols_used = max(x for x, _, _, _ in rects) / cell_w + 1
+    nrows_used = (max(y for _, y, _, _ in rects) - min(y for _, y, _, _ in rects)) / cell_h + 1
+    fig, ax = plt.subplots(figsize=(2.6 * ncols_used + 1, 2.4 * nrows_used + 1))
     cols = colours(n)
     for k, (s, rect) in enumerate(zip(segs, rects)):
         x0, y0, w, h = rect
@@ -256,6 +271,8 @@ def main(argv):
     ap.add_argument("--title", default=None)
     ap.add_argument("--zoom", nargs=4, type=float, default=None)
     ap.add_argument("--columns", type=int, default=0)
+    ap.add_argument("--layout", default=None,
+                    help="placement of the sketch's rectangles: 's:col:row ...' (rows upwards)")
     a = ap.parse_args(argv)
     out = a.out or a.run_dir
     os.makedirs(out, exist_ok=True)
@@ -265,7 +282,7 @@ def main(argv):
     title = a.title or a.prefix
     plot_physical(blocks, segs, os.path.join(out, a.prefix + "_physical.png"), title, a.zoom)
     if segs:
-        plot_computational(segs, os.path.join(out, a.prefix + "_computational.png"), title, a.columns)
+        plot_computational(segs, os.path.join(out, a.prefix + "_computational.png"), title, a.columns, parse_layout(a.layout))
     return 0
 
 

@@ -134,6 +134,44 @@ TEST(Mesh1Mesh2, InitialRunThenRestartWithControlModifications) {
   EXPECT_NE(text.str().find("\n4 1 0 0 1 4\n"), std::string::npos);
 }
 
+// ---- Example 1: 4-segment C-grid, with and without boundary-spacing control -----------
+
+/// First-cell height normal to the foil at point k of segment 2's South side (the foil):
+/// |t x (p(k,1) - p(k,0))| / |t| with t the central-difference surface tangent.
+double first_cell_height(const Plot3dBlock& b, int k) {
+  const auto at = [&](int i, int j) { return static_cast<std::size_t>(j * b.ni + i); };
+  const double tx = b.x[at(k + 1, 0)] - b.x[at(k - 1, 0)], ty = b.y[at(k + 1, 0)] - b.y[at(k - 1, 0)];
+  const double dx = b.x[at(k, 1)] - b.x[at(k, 0)], dy = b.y[at(k, 1)] - b.y[at(k, 0)];
+  return std::abs(tx * dy - ty * dx) / std::hypot(tx, ty);
+}
+
+TEST(CGridFoil, SpacingControlKeepsTheNearBodySpacing) {
+  const std::string deck = case_file("c_grid_foil/c_grid_foil.inp").string();
+  const CaseRun with = run_grid({"grid", deck}, fresh_dir("c_grid_control"));
+  const CaseRun without = run_grid({"grid", deck, "--no-control"}, fresh_dir("c_grid_no_control"));
+  // README: control: 33 iterations, min J 8.782e-6, max skew 79.86 deg, max growth 23.05;
+  // no control: 36 iterations, min J 2.847e-5, max skew 87.43 deg, max growth 72.20 (+-1 %).
+  expect_case(with, 8.782e-6, 79.86, 23.05, 0.01);
+  expect_case(without, 2.847e-5, 87.43, 72.20, 0.01);
+  ASSERT_EQ(with.blocks.size(), 4u);
+  const Plot3dBlock& c = with.blocks[1];
+  const Plot3dBlock& n = without.blocks[1];
+  ASSERT_EQ(c.ni, 43);
+  // Points 11 and 31 (0-based) of segment 2's South side are the lower and upper
+  // surface at mid-chord, x = 0.5.
+  EXPECT_NEAR(c.x[11], 0.5, 1e-12);
+  EXPECT_NEAR(c.x[31], 0.5, 1e-12);
+  const double hc = first_cell_height(c, 11), hn = first_cell_height(n, 11);
+  // README: 0.005424 with control, 0.07734 without (+-2 %): control holds the lines at
+  // the body, Laplace generation spreads them out (seed Figures 1 and 2).
+  EXPECT_NEAR(hc, 0.005424, 0.02 * 0.005424);
+  EXPECT_NEAR(hn, 0.07734, 0.02 * 0.07734);
+  EXPECT_GT(hn / hc, 10.0);
+  // The deck is symmetric about the chord line: so is the grid.
+  EXPECT_NEAR(first_cell_height(c, 31), hc, 1e-9);
+  EXPECT_NEAR(first_cell_height(n, 31), hn, 1e-9);
+}
+
 // ---- Example 4: foil in a rectangular region, five-sided cells ------------------------
 
 TEST(FoilInRectangle, ConvergesWithFourPentagonJunctions) {

@@ -205,7 +205,7 @@ def plot_computational(segs, path, title, columns, layout=None):
     layout = layout or {}
     for k, s in enumerate(segs):
         r, c = divmod(k, ncol)
-        w, h = s["il"] * scale, s["jl"] * scale
+        w, h = max(s["il"] * scale, 0.4), max(s["jl"] * scale, 0.4)  # small segments stay legible
         if k in layout:
             c, r = layout[k][0], -layout[k][1]
         rects.append((c * cell_w, -r * cell_h, w, h))

@@ -4,6 +4,7 @@
 // identical grids; a restart of a converged run without modifications converges at once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -168,6 +169,46 @@ TEST(DeckErrors, BadControlCardInRestartNamesLine) {
   EXPECT_FALSE(fs::exists(dir / "m2"));
   EXPECT_NE(err.str().find("mods.inp:3: card (5) 9 4 1 4: segment 9 does not exist (1..8)"), std::string::npos)
       << err.str();
+}
+
+// ---- Free format and reversed data (NTYP < 0) give the same grid -------------------
+
+std::string grid_of_deck(const std::string& name, const std::vector<std::string>& lines) {
+  const fs::path dir = tmp(name);
+  fs::create_directories(dir);
+  write_lines(dir / (name + ".inp"), lines);
+  std::ostringstream out, err;
+  const int status =
+      segwave::app::run_segwave({"grid", (dir / (name + ".inp")).string(), "--out", (dir / "out").string()}, out, err);
+  EXPECT_EQ(status, 0) << err.str();
+  return slurp(dir / "out/grid.xyz");
+}
+
+TEST(DeckFormat, LineBreaksCommasAndReversedDataGiveTheSameGrid) {
+  const auto& L = mesh1_lines();
+  const std::string reference = grid_of_deck("format_ref", L);
+  ASSERT_GT(reference.size(), 10000u);
+  // 1. All numbers on three lines, separated by commas and tabs.
+  std::string all;
+  for (const auto& l : L) all += l + " ";
+  for (char& c : all)
+    if (c == ' ') c = ',';
+  const std::size_t third = all.size() / 3;
+  const std::size_t a = all.find(',', third), b = all.find(',', 2 * third);
+  std::vector<std::string> free_format{all.substr(0, a), all.substr(a + 1, b - a - 1) + "\t", all.substr(b + 1)};
+  EXPECT_EQ(grid_of_deck("format_free", free_format), reference);
+  // 2. Segment 1's North data given east to west with NTYP = -1 (lines 4..14).
+  std::vector<std::string> rev = L;
+  ASSERT_EQ(rev[3], "2 1 0 0 0 0");
+  rev[3] = "2 -1 0 0 0 0";
+  std::reverse(rev.begin() + 4, rev.begin() + 14);
+  ASSERT_NE(rev[4], L[4]);
+  EXPECT_EQ(grid_of_deck("format_reversed", rev), reference);
+  // 3. The same data reversed but NTYP kept +1 is a different (here: invalid) problem:
+  //    the North side's corners no longer meet the matched neighbours' data.
+  rev[3] = "2 1 0 0 0 0";
+  const auto f = run_bad_deck("format_reversed_wrong", rev);
+  EXPECT_NE(f.status, 0);
 }
 
 // ---- Same grid from a TOML case and from a deck --------------------------------------

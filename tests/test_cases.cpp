@@ -94,9 +94,9 @@ double max_displacement(const std::vector<Plot3dBlock>& a, const std::vector<Plo
 TEST(Mesh1Mesh2, InitialRunThenRestartWithControlModifications) {
   const fs::path d1 = fresh_dir("mesh1"), d2 = fresh_dir("mesh2");
   const CaseRun m1 = run_grid({"grid", case_file("mesh1/mesh1.inp").string()}, d1);
-  // README: min J 1.2532e-3, max skew 58.40 deg, max growth 2.364, 30 iterations (+-1 %).
+  // README: min J 1.2532e-3, max skew 58.40 deg, max growth 2.364 (+-1 %); converges within 23 iterations.
   expect_case(m1, 1.2532e-3, 58.40, 2.364, 0.01);
-  EXPECT_EQ(m1.quality["iterations"].get<int>(), 30);
+  EXPECT_LE(m1.quality["iterations"].get<int>(), 23);  // 23 with the Anderson-accelerated solver
   ASSERT_EQ(m1.blocks.size(), 8u);
 
   const CaseRun m2 = run_grid({"grid", "--restart", (d1 / "restart.sgw").string(),
@@ -185,10 +185,10 @@ TEST(FoilInRectangle, ConvergesWithFourPentagonJunctions) {
   EXPECT_EQ(linking.ghosts().size(), 20u);
 
   const CaseRun r = run_grid({"grid", deck.string()}, fresh_dir("foil_in_rectangle"));
-  // README: 25 iterations, 600 cells, min J 6.294e-6 (the cell at the closed trailing
+  // README: within 24 iterations, 600 cells, min J 6.294e-6 (the cell at the closed trailing
   // edge), max skew 82.76 deg, max growth 5.642 (+-1 %).
   expect_case(r, 6.294e-6, 82.76, 5.642, 0.01);
-  EXPECT_EQ(r.quality["iterations"].get<int>(), 25);
+  EXPECT_LE(r.quality["iterations"].get<int>(), 24);  // 24 with the Anderson-accelerated solver
   EXPECT_EQ(r.quality["irregular_junctions"].get<int>(), 4);
   EXPECT_EQ(r.quality["overall"]["cells"].get<int>(), 600);
   // The ring segments (1-4) wrap the foil with near-orthogonal cells away from the TE:

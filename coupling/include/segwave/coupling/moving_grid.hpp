@@ -1,0 +1,56 @@
+#pragma once
+/// A segmented grid whose free-surface sides move: the points of the named fixed sides
+/// keep their x (the free-surface stations) and take y = eta(x); the rest of the grid is
+/// regenerated with the elliptic generator, warm-started from the previous grid, its
+/// pattern, symbolic analysis and last factorisation kept across calls (every stage of
+/// every time step).
+#include <utility>
+#include <vector>
+
+#include "segwave/grid/coordinates.hpp"
+#include "segwave/grid/elliptic.hpp"
+#include "segwave/grid/linking.hpp"
+#include "segwave/grid/spec.hpp"
+
+namespace segwave::coupling {
+
+struct SurfaceSide {
+  int segment = 0;  ///< 1-based
+  grid::Side side = grid::Side::North;
+};
+
+class MovingGrid {
+ public:
+  /// The surface sides must be fixed sides whose points (merged across the overlaps)
+  /// have strictly increasing x; throws InputError naming the side otherwise. The grid is
+  /// generated once here (from the spec's initialisation) with `options`.
+  MovingGrid(grid::GridSpec spec, const std::vector<SurfaceSide>& surface, grid::GenerationOptions options);
+  MovingGrid(const MovingGrid&) = delete;
+  MovingGrid& operator=(const MovingGrid&) = delete;
+
+  /// x of the free-surface points, strictly increasing (m).
+  const std::vector<double>& stations() const { return x_; }
+  /// Global point index of each station.
+  const std::vector<int>& station_points() const { return ids_; }
+  /// Still-water y of the surface points as given in the spec.
+  const std::vector<double>& still_level() const { return y0_; }
+
+  /// Moves the surface to y = eta and regenerates. Throws NumericalError if the grid does
+  /// not converge or folds; the grid then stays at the last good state.
+  grid::GenerationResult regenerate(const std::vector<double>& eta);
+
+  const grid::GridSpec& spec() const { return spec_; }
+  const grid::Linking& linking() const { return linking_; }
+  const grid::Coordinates& coordinates() const { return xy_; }
+
+ private:
+  grid::GridSpec spec_;
+  grid::Linking linking_;
+  grid::EllipticGenerator generator_;
+  grid::GenerationOptions options_;
+  grid::Coordinates xy_;
+  std::vector<int> ids_;
+  std::vector<double> x_, y0_;
+};
+
+}  // namespace segwave::coupling

@@ -1,0 +1,68 @@
+#include "segwave/coupling/moving_grid.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+#include "segwave/grid/error.hpp"
+#include "segwave/grid/quality.hpp"
+
+namespace segwave::coupling {
+
+MovingGrid::MovingGrid(grid::GridSpec spec, const std::vector<SurfaceSide>& surface, grid::GenerationOptions options)
+    : spec_(std::move(spec)),
+      linking_(grid::Linking::build(spec_)),
+      generator_(linking_),
+      options_(options) {
+  std::vector<std::string> problems;
+  for (const SurfaceSide& s : surface) {
+    if (s.segment < 1 || s.segment > spec_.n_segments()) {
+      problems.push_back("free surface: segment " + std::to_string(s.segment) + " does not exist");
+      continue;
+    }
+    if (!spec_.segment(s.segment).side(s.side).fixed())
+      problems.push_back("free surface: " + grid::side_label(s.segment, s.side) + " is not a fixed side");
+  }
+  if (surface.empty()) problems.push_back("free surface: no sides given");
+  if (!problems.empty()) throw InputError(spec_.source, std::move(problems));
+
+  xy_ = grid::initial_coordinates(spec_, linking_);
+  for (const SurfaceSide& s : surface)
+    for (int g : linking_.side_points(s.segment - 1, s.side))
+      if (std::find(ids_.begin(), ids_.end(), g) == ids_.end()) ids_.push_back(g);
+  std::sort(ids_.begin(), ids_.end(), [&](int a, int b) { return xy_.x[a] < xy_.x[b]; });
+  for (int g : ids_) {
+    x_.push_back(xy_.x[g]);
+    y0_.push_back(xy_.y[g]);
+  }
+  for (std::size_t k = 1; k < x_.size(); ++k)
+    if (!(x_[k] > x_[k - 1])) {
+      std::ostringstream m;
+      m << "free surface: two surface points have the same x = " << x_[k]
+        << " (the free surface must be single-valued in x)";
+      throw InputError(spec_.source, {m.str()});
+    }
+  const auto r = generator_.generate(grid::control_functions(spec_, linking_, xy_), xy_, options_);
+  SEGWAVE_REQUIRE(r.converged, "free-surface grid: the initial grid did not converge in " << r.iterations
+                                                                                        << " iterations");
+}
+
+grid::GenerationResult MovingGrid::regenerate(const std::vector<double>& eta) {
+  SEGWAVE_REQUIRE(eta.size() == ids_.size(),
+                  "free surface: " << eta.size() << " elevations for " << ids_.size() << " stations");
+  grid::Coordinates trial = xy_;
+  for (std::size_t k = 0; k < ids_.size(); ++k) trial.y[ids_[k]] = eta[k];
+  const auto control = grid::control_functions(spec_, linking_, trial);
+  const grid::GenerationResult r = generator_.generate(control, trial, options_);
+  if (!r.converged)
+    throw NumericalError("free-surface grid: regeneration did not converge in " + std::to_string(r.iterations) +
+                         " iterations (last change " + std::to_string(r.history.back().max_change) + ")");
+  const grid::GridQuality q = grid::grid_quality(spec_, linking_, trial);
+  if (q.folded())
+    throw NumericalError("free-surface grid folds: " + std::to_string(q.overall.n_folded) + " cells, the worst at " +
+                         q.overall.worst_cell);
+  xy_ = std::move(trial);
+  return r;
+}
+
+}  // namespace segwave::coupling

@@ -1,0 +1,72 @@
+// Regenerating the seed's Example-4 grid (foil in a rectangle) as its upper side moves:
+// the topology of the free-surface hydrofoil case.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "segwave/coupling/moving_grid.hpp"
+#include "segwave/grid/deck.hpp"
+#include "segwave/grid/error.hpp"
+
+using namespace segwave;
+using namespace segwave::coupling;
+
+namespace {
+grid::GridSpec example4() {
+  return grid::read_deck(std::string(SEGWAVE_SOURCE_DIR) + "/cases/foil_in_rectangle/foil_in_rectangle.inp").spec;
+}
+const std::vector<SurfaceSide> top{{11, grid::Side::North}, {10, grid::Side::North}, {9, grid::Side::North}};
+}  // namespace
+
+TEST(MovingGrid, SurfaceMovesAndTheGridFollowsWithoutFolds) {
+  grid::GenerationOptions o;
+  o.tolerance = 1e-10;
+  MovingGrid mg(example4(), top, o);
+  const auto& x = mg.stations();
+  ASSERT_GE(x.size(), 20u);
+  EXPECT_DOUBLE_EQ(x.front(), -1.0);
+  EXPECT_DOUBLE_EQ(x.back(), 2.0);
+  const grid::Coordinates still = mg.coordinates();
+  std::vector<double> eta(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) eta[k] = 1.0 + 0.1 * std::sin(2 * std::numbers::pi * x[k] / 1.5);
+  const auto r = mg.regenerate(eta);
+  EXPECT_TRUE(r.converged);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    EXPECT_EQ(mg.coordinates().x[mg.station_points()[k]], x[k]);  // stations keep their x exactly
+    EXPECT_EQ(mg.coordinates().y[mg.station_points()[k]], eta[k]);
+  }
+  // Moving back to the still level recovers the first grid (same discrete equations).
+  const auto back = mg.regenerate(mg.still_level());
+  EXPECT_TRUE(back.converged);
+  double d = 0;
+  for (std::size_t g = 0; g < still.x.size(); ++g)
+    d = std::max(d, std::hypot(mg.coordinates().x[g] - still.x[g], mg.coordinates().y[g] - still.y[g]));
+  EXPECT_LT(d, 1e-8);
+}
+
+TEST(MovingGrid, ASmallMoveReusesTheFactorisation) {
+  grid::GenerationOptions o;
+  o.tolerance = 1e-9;
+  MovingGrid mg(example4(), top, o);
+  std::vector<double> eta = mg.still_level();
+  for (double& e : eta) e += 1e-3;
+  const auto r = mg.regenerate(eta);
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.n_factorisations, 0);
+  EXPECT_LE(r.iterations, 15);  // measured 14 (chord steps with the kept factorisation); the cold start takes 24
+}
+
+TEST(MovingGrid, AFoldingSurfaceStopsAndKeepsTheLastGoodGrid) {
+  grid::GenerationOptions o;
+  MovingGrid mg(example4(), top, o);
+  const grid::Coordinates before = mg.coordinates();
+  std::vector<double> eta = mg.still_level();
+  for (std::size_t k = 0; k < eta.size(); ++k) eta[k] = -1.5;  // below the floor: the grid must fold
+  EXPECT_THROW(mg.regenerate(eta), segwave::NumericalError);
+  EXPECT_EQ(mg.coordinates().y, before.y);
+}
+
+TEST(MovingGrid, RejectsAMatchedSideAsSurface) {
+  EXPECT_THROW(MovingGrid(example4(), {{1, grid::Side::North}}, {}), segwave::InputError);
+}

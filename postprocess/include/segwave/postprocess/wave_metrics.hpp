@@ -1,0 +1,36 @@
+#pragma once
+/// Figures of a steady wave train behind a body, and its comparison with a measured
+/// profile (Duncan 1983): wavelength, first trough and crest, phase alignment.
+/// x increases downstream; eta is the elevation; both in the same length unit.
+#include <vector>
+
+namespace segwave::postprocess {
+
+struct WaveMetrics {
+  double wavelength = 0.0;      ///< twice the mean spacing of successive zero crossings
+  int n_crossings = 0;          ///< zero crossings found downstream of x_from
+  double first_trough_x = 0.0;  ///< position and elevation of the first trough (parabolic fit)
+  double first_trough = 0.0;
+  double first_crest_x = 0.0;   ///< the crest that follows the first trough
+  double first_crest = 0.0;
+};
+
+/// Throws segwave::Error if the profile has fewer than 3 zero crossings after x_from or
+/// is not sorted in x. Crossings with |eta| below `noise` on both sides are ignored.
+WaveMetrics wave_metrics(const std::vector<double>& x, const std::vector<double>& eta, double x_from = -1e300,
+                         double noise = 0.0);
+
+struct ProfileComparison {
+  double shift = 0.0;           ///< added to the computed x so that the first troughs coincide
+  double rms_difference = 0.0;  ///< over the measured points inside the computed range
+  double max_difference = 0.0;
+  int n_points = 0;
+};
+
+/// Aligns the computed profile on the measured one by their first troughs and compares
+/// them at the measured stations (linear interpolation of the computed profile).
+ProfileComparison compare_profiles(const std::vector<double>& x_computed, const std::vector<double>& eta_computed,
+                                   const std::vector<double>& x_measured, const std::vector<double>& eta_measured,
+                                   double x_from_computed = -1e300, double x_from_measured = -1e300);
+
+}  // namespace segwave::postprocess

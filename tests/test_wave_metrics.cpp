@@ -1,0 +1,72 @@
+// Wave-train figures against exact values of synthetic profiles, and the Duncan (1983)
+// measured profile read from the case directory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "segwave/grid/curve.hpp"
+#include "segwave/grid/error.hpp"
+#include "segwave/postprocess/wave_metrics.hpp"
+
+using namespace segwave;
+using namespace segwave::postprocess;
+
+TEST(WaveMetrics, SinusoidGivesItsWavelengthTroughAndCrest) {
+  // eta = -A sin(k (x - x0)) for x > x0: first trough at x0 + lambda/4, crest at x0 + 3 lambda/4.
+  const double lambda = 0.41, A = 0.02, x0 = 0.3, k = 2 * std::numbers::pi / lambda;
+  std::vector<double> x, eta;
+  for (int j = 0; j <= 600; ++j) {
+    x.push_back(-0.2 + 2.4 * j / 600.0);
+    eta.push_back(x.back() > x0 ? -A * std::sin(k * (x.back() - x0)) : 0.0);
+  }
+  const WaveMetrics m = wave_metrics(x, eta, 0.0);
+  EXPECT_NEAR(m.wavelength, lambda, 1e-6);
+  EXPECT_NEAR(m.first_trough_x, x0 + lambda / 4, 1e-4);
+  EXPECT_NEAR(m.first_trough, -A, 2e-6);
+  EXPECT_NEAR(m.first_crest_x, x0 + 3 * lambda / 4, 1e-4);
+  EXPECT_NEAR(m.first_crest, A, 2e-6);
+}
+
+TEST(WaveMetrics, ComparisonAlignsOnTheFirstTrough) {
+  const double lambda = 0.5, k = 2 * std::numbers::pi / lambda;
+  std::vector<double> xc, ec, xm, em;
+  for (int j = 0; j <= 400; ++j) {
+    xc.push_back(2.0 * j / 400.0);
+    ec.push_back(xc.back() > 0.1 ? -0.01 * std::sin(k * (xc.back() - 0.1)) : 0.0);
+  }
+  for (int j = 0; j <= 50; ++j) {
+    xm.push_back(0.5 + 1.2 * j / 50.0);
+    em.push_back(xm.back() > 0.6 ? -0.011 * std::sin(k * (xm.back() - 0.6)) : 0.0);
+  }
+  const ProfileComparison c = compare_profiles(xc, ec, xm, em);
+  EXPECT_NEAR(c.shift, 0.5, 1e-3);
+  EXPECT_NEAR(c.max_difference, 0.001, 5e-5);  // the amplitudes differ by 10 %
+}
+
+TEST(WaveMetrics, DuncanMeasuredProfile) {
+  // cases/duncan1983/duncan1983_h21cm.txt (cm): the published non-breaking profile.
+  const auto p = grid::read_point_file(std::string(SEGWAVE_SOURCE_DIR) + "/cases/duncan1983/duncan1983_h21cm.txt");
+  std::vector<double> x, eta;
+  for (const auto& q : p) {
+    x.push_back(q.x);
+    eta.push_back(q.y);
+  }
+  const WaveMetrics m = wave_metrics(x, eta);
+  // Linear theory for U = 0.8 m/s: lambda = 2 pi U^2 / g = 41.0 cm; the measured train
+  // is within 1 % of it (measured 40.95 cm from 5 crossings).
+  EXPECT_NEAR(m.wavelength / (2 * std::numbers::pi * 0.64 / 9.81 * 100), 1.0, 0.01);
+  EXPECT_EQ(m.n_crossings, 5);
+  // The table's lowest and highest samples are -2.109 (x = 33.7) and 2.023 (x = 57.9);
+  // the parabolic vertices lie just beyond them.
+  EXPECT_NEAR(m.first_trough, -2.116, 0.005);
+  EXPECT_NEAR(m.first_trough_x, 34.66, 0.05);
+  EXPECT_NEAR(m.first_crest, 2.026, 0.005);
+  EXPECT_NEAR(m.first_crest_x, 58.17, 0.05);
+  RecordProperty("duncan_wavelength_cm", std::to_string(m.wavelength));
+}
+
+TEST(WaveMetrics, TooFewCrossingsIsAClearError) {
+  EXPECT_THROW(wave_metrics({0, 1, 2, 3}, {1, 1, -1, -1}), segwave::Error);
+  EXPECT_THROW(wave_metrics({0, 2, 1}, {1, -1, 1}), segwave::Error);
+}

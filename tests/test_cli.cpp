@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "grid_fixtures.hpp"
 #include "grid_input.hpp"
+#include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/deck.hpp"
 #include "segwave/grid/error.hpp"
 #include "segwave/grid/linking.hpp"
@@ -177,4 +178,22 @@ TEST(GridCommand, HelpOnTheSubcommandExitsZero) {
   std::ostringstream out, err;
   EXPECT_EQ(app::run_segwave({"grid", "--help"}, out, err), 0);
   EXPECT_NE(out.str().find("--solver"), std::string::npos);
+}
+
+TEST(Validation, ASegmentWithMirroredBoundaryDataIsReported) {
+  // Two unconnected unit squares; the second is given as its mirror image in x, so its
+  // grid would run clockwise while the first runs counter-clockwise.
+  GridSpec spec;
+  for (int s = 0; s < 2; ++s) {
+    auto one = test::partition(5, 5, unit, {{0, 4, 0, 4, 0}}).spec.segments[0];
+    one.number = s + 1;
+    if (s == 1)
+      for (Side side : all_sides)
+        for (Point& p : one.side(side).points) p.x = 2.0 - p.x;
+    spec.segments.push_back(one);
+  }
+  const Linking L = Linking::build(spec);
+  const auto problems = orientation_problems(L, initial_coordinates(spec, L));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("segment 2: its boundary data make it clockwise"), std::string::npos) << problems[0];
 }

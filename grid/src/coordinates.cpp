@@ -201,3 +201,27 @@ double coordinate_scale(const Coordinates& xy) {
 }
 
 }  // namespace segwave::grid
+
+namespace segwave::grid {
+
+std::vector<std::string> orientation_problems(const Linking& linking, const Coordinates& xy) {
+  std::vector<double> area(static_cast<std::size_t>(linking.n_segments()), 0.0);
+  double total = 0.0;
+  for (const Cell& c : linking.cells()) {
+    const auto& p = c.points;
+    const double a = 0.5 * ((xy.x[p[2]] - xy.x[p[0]]) * (xy.y[p[3]] - xy.y[p[1]]) -
+                            (xy.y[p[2]] - xy.y[p[0]]) * (xy.x[p[3]] - xy.x[p[1]]));
+    area[c.origin.segment] += a;
+    total += a;
+  }
+  std::vector<std::string> problems;
+  for (int s = 0; s < linking.n_segments(); ++s)
+    if (area[s] * total < 0)
+      problems.push_back("segment " + std::to_string(s + 1) + ": its boundary data make it " +
+                         (area[s] < 0 ? "clockwise" : "counter-clockwise") + " in (i, j) while the grid is " +
+                         (total < 0 ? "clockwise" : "counter-clockwise") +
+                         " (Jacobians of opposite sign): check the order of its fixed-side data (NTYP sign)");
+  return problems;
+}
+
+}  // namespace segwave::grid

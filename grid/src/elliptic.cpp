@@ -34,6 +34,24 @@ inline void winslow_coefficients(const double* X, const double* Y, double phi, d
   c[kNW] = c[kSE] = 0.5 * b;
 }
 
+// Stencil values and coefficients of interior point g in its host segment; throws on a
+// degenerate stencil (coincident points), naming the point.
+inline void interior_equation(const Linking& L, const ControlSet& control, const Coordinates& xy, int g, double* X,
+                              double* Y, double* c) {
+  const auto& st = L.stencil(g);
+  for (int k = 0; k < 9; ++k) {
+    X[k] = xy.x[st[k]];
+    Y[k] = xy.y[st[k]];
+  }
+  const LocalPoint h = L.host(g);
+  const std::size_t li = static_cast<std::size_t>(h.j * L.il(h.segment) + h.i);
+  winslow_coefficients(X, Y, control[h.segment].phi[li], control[h.segment].psi[li], c);
+  if (!(c[kP] < 0))
+    throw NumericalError("grid generation: degenerate stencil at segment " + std::to_string(h.segment + 1) +
+                         ", point (" + std::to_string(h.i + 1) + ", " + std::to_string(h.j + 1) +
+                         ") (coincident points)");
+}
+
 // Spacing-control value along one controlling distribution of points.
 std::vector<double> spacing_control(const std::vector<Point>& p) {
   const std::size_t n = p.size();
@@ -189,18 +207,7 @@ GenerationResult EllipticGenerator::generate_sor(const ControlSet& control, Coor
     for (int g : free_) {
       double xn, yn;
       if (L.kind(g) == PointKind::Interior) {
-        const auto& st = L.stencil(g);
-        for (int k = 0; k < 9; ++k) {
-          X[k] = xy.x[st[k]];
-          Y[k] = xy.y[st[k]];
-        }
-        const LocalPoint h = L.host(g);
-        const std::size_t li = static_cast<std::size_t>(h.j * L.il(h.segment) + h.i);
-        winslow_coefficients(X, Y, control[h.segment].phi[li], control[h.segment].psi[li], c);
-        if (!(c[kP] < 0)) {
-          throw NumericalError("SOR: degenerate stencil at segment " + std::to_string(h.segment + 1) + ", point (" +
-                               std::to_string(h.i + 1) + ", " + std::to_string(h.j + 1) + ") (coincident points)");
-        }
+        interior_equation(L, control, xy, g, X, Y, c);
         double sx = 0, sy = 0;
         for (int k = 0; k < 9; ++k)
           if (k != kP) {
@@ -266,20 +273,9 @@ GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coo
     for (int u = 0; u < n; ++u) {
       const int g = free_[u];
       if (L.kind(g) == PointKind::Interior) {
-        const auto& st = L.stencil(g);
-        for (int k = 0; k < 9; ++k) {
-          X[k] = xy.x[st[k]];
-          Y[k] = xy.y[st[k]];
-        }
-        const LocalPoint h = L.host(g);
-        const std::size_t li = static_cast<std::size_t>(h.j * L.il(h.segment) + h.i);
-        winslow_coefficients(X, Y, control[h.segment].phi[li], control[h.segment].psi[li], c);
+        interior_equation(L, control, xy, g, X, Y, c);
         // Rows normalised to a unit diagonal, so that a factorisation kept from an earlier
         // iterate (chord steps) still scales the correction right where alpha, gamma changed.
-        if (!(c[kP] < 0))
-          throw NumericalError("grid generation: degenerate stencil at segment " + std::to_string(h.segment + 1) +
-                               ", point (" + std::to_string(h.i + 1) + ", " + std::to_string(h.j + 1) +
-                               ") (coincident points)");
         const double inv = 1.0 / c[kP];
         for (double& ck : c) ck *= inv;
         double sx = 0, sy = 0;

@@ -1,5 +1,6 @@
 #pragma once
 /// Physical coordinates of a linked segmented grid and their initialisation.
+#include <string>
 #include <vector>
 
 #include "segwave/grid/linking.hpp"
@@ -33,4 +34,12 @@ void segment_coordinates(const Linking& linking, const Coordinates& xy, int s, s
 /// Coordinate of the largest magnitude, for relative tolerances.
 double coordinate_scale(const Coordinates& xy);
 
+}  // namespace segwave::grid
+
+namespace segwave::grid {
+/// Jacobian-sign consistency of an (initial) grid: every segment's total signed area
+/// must have the sign of the whole grid's. One message per segment that is the other
+/// way round (its boundary data run clockwise where the rest run counter-clockwise, or
+/// the reverse); empty when consistent.
+std::vector<std::string> orientation_problems(const Linking& linking, const Coordinates& xy);
 }  // namespace segwave::grid

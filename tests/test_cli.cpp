@@ -193,7 +193,7 @@ TEST(Validation, ASegmentWithMirroredBoundaryDataIsReported) {
     spec.segments.push_back(one);
   }
   const Linking L = Linking::build(spec);
-  const auto problems = orientation_problems(L, initial_coordinates(spec, L));
+  const auto problems = orientation_problems(spec, L, initial_coordinates(spec, L));
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_NE(problems[0].find("segment 2: its boundary data make it clockwise"), std::string::npos) << problems[0];
 }

@@ -96,7 +96,7 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
   // 2. Initial grid and generation.
   Coordinates xy = initial_coordinates(spec, linking);
   if (!warm.empty()) coordinates_from_blocks(linking, warm, xy);
-  if (auto problems = orientation_problems(linking, xy); !problems.empty())
+  if (auto problems = orientation_problems(spec, linking, xy); !problems.empty())
     throw InputError(spec.source, std::move(problems));
   GenerationOptions go;
   SEGWAVE_REQUIRE(opt.solver == "fast" || opt.solver == "sor",

@@ -204,10 +204,19 @@ double coordinate_scale(const Coordinates& xy) {
 
 namespace segwave::grid {
 
-std::vector<std::string> orientation_problems(const Linking& linking, const Coordinates& xy) {
+std::vector<std::string> orientation_problems(const GridSpec& spec, const Linking& linking, const Coordinates& xy) {
   std::vector<double> area(static_cast<std::size_t>(linking.n_segments()), 0.0);
+  std::vector<char> own(area.size(), 0);
+  for (int s = 0; s < linking.n_segments(); ++s) {
+    const SegmentSpec& seg = spec.segments[s];
+    bool all_fixed = true;
+    for (const SideSpec& sd : seg.sides) all_fixed = all_fixed && sd.fixed();
+    own[s] = all_fixed || (seg.side(Side::East).initialisation() && seg.side(Side::West).initialisation()) ||
+             (seg.side(Side::North).initialisation() && seg.side(Side::South).initialisation());
+  }
   double total = 0.0;
   for (const Cell& c : linking.cells()) {
+    if (!own[c.origin.segment]) continue;
     const auto& p = c.points;
     const double a = 0.5 * ((xy.x[p[2]] - xy.x[p[0]]) * (xy.y[p[3]] - xy.y[p[1]]) -
                             (xy.y[p[2]] - xy.y[p[0]]) * (xy.x[p[3]] - xy.x[p[1]]));
@@ -216,7 +225,7 @@ std::vector<std::string> orientation_problems(const Linking& linking, const Coor
   }
   std::vector<std::string> problems;
   for (int s = 0; s < linking.n_segments(); ++s)
-    if (area[s] * total < 0)
+    if (own[s] && area[s] * total < 0)
       problems.push_back("segment " + std::to_string(s + 1) + ": its boundary data make it " +
                          (area[s] < 0 ? "clockwise" : "counter-clockwise") + " in (i, j) while the grid is " +
                          (total < 0 ? "clockwise" : "counter-clockwise") +

@@ -37,9 +37,11 @@ double coordinate_scale(const Coordinates& xy);
 }  // namespace segwave::grid
 
 namespace segwave::grid {
-/// Jacobian-sign consistency of an (initial) grid: every segment's total signed area
-/// must have the sign of the whole grid's. One message per segment that is the other
-/// way round (its boundary data run clockwise where the rest run counter-clockwise, or
-/// the reverse); empty when consistent.
-std::vector<std::string> orientation_problems(const Linking& linking, const Coordinates& xy);
+/// Jacobian-sign consistency of the initial grid: every segment initialised from its own
+/// data (four fixed sides, or two opposite initialisation sides) must have a total signed
+/// area of the sign of all those segments together. One message per segment that is the
+/// other way round (its boundary data run clockwise where the rest run counter-clockwise,
+/// or the reverse); empty when consistent. Segments filled from their neighbours are not
+/// judged: their initial grid says nothing about their data.
+std::vector<std::string> orientation_problems(const GridSpec& spec, const Linking& linking, const Coordinates& xy);
 }  // namespace segwave::grid

@@ -36,6 +36,7 @@ if(SEGWAVE_SANITIZE)
 endif()
 
 add_subdirectory(grid)
+add_subdirectory(flow)
 add_subdirectory(postprocess)
 add_subdirectory(cases)
 

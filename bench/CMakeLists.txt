@@ -2,5 +2,5 @@ file(GLOB segwave_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/be
 foreach(src IN LISTS segwave_bench_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE segwave::app segwave::grid benchmark::benchmark segwave_options)
+  target_link_libraries(${name} PRIVATE segwave::app segwave::grid segwave::flow benchmark::benchmark segwave_options)
 endforeach()

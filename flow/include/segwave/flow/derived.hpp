@@ -1,0 +1,52 @@
+#pragma once
+/// Derived quantities of a potential solution: velocity at grid points, surface velocity
+/// and pressure coefficient on a body, forces by pressure integration, circulation.
+#include <vector>
+
+#include "segwave/flow/laplace.hpp"
+
+namespace segwave::flow {
+
+/// phi seen from local point (s, i, j): the stored value plus the jump of every cut whose
+/// side sigma belongs to s, at depth 0 or 1 of sigma (the B side's view across the cut).
+double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
+                   const std::vector<std::vector<double>>& jumps, int s, int i, int j);
+
+/// Gradient of phi at every global point from the metric terms in computational space:
+/// central differences in the host segment for interior points, one-sided second-order
+/// differences across segment edges for fixed points (first local copy), and a linear
+/// least-squares fit over the edge neighbours for irregular junction points (first order).
+struct PointField {
+  std::vector<double> x, y;
+};
+PointField point_gradient(const LaplaceSolver& solver, const grid::Coordinates& xy, const std::vector<double>& phi,
+                          const std::vector<std::vector<double>>& jumps);
+
+/// A body on a fixed side, points k = 0..N in side order. If the side closes on itself
+/// (an O-grid's self-matched East/West), the loop stops where the first point recurs, so
+/// point N is point 0 seen from the B side of the cut (phi_N = phi_0 + jump).
+struct BodySurface {
+  std::vector<int> points;           ///< global indices, k = 0..N
+  std::vector<double> x, y, s, phi;  ///< coordinates, arc length from point 0, phi seen along the loop
+  std::vector<double> tx, ty;        ///< unit tangent in increasing k
+  std::vector<double> vt;            ///< tangential velocity U t_x + dphi/ds (signed, increasing k)
+  std::vector<double> cp;            ///< 1 - vt^2 / U^2 (the normal velocity vanishes by the body condition)
+  bool closed = false;
+  double orientation = 1.0;          ///< +1: the loop runs counter-clockwise
+};
+/// sharp_edge: the loop ends at a sharp trailing edge: one-sided differences at k = 0 and N
+/// (the velocity differs on both sides); otherwise a closed loop is differenced periodically.
+BodySurface body_surface(const LaplaceSolver& solver, const grid::Coordinates& xy, const std::vector<double>& phi,
+                         const std::vector<std::vector<double>>& jumps, int segment, grid::Side side, double U,
+                         bool sharp_edge);
+
+/// Force coefficients from the pressure on the body polygon (trapezoidal cp on each edge):
+/// C_F = -(1 / chord) sum cp n ds, n out of the body. Stream in +x: drag = x, lift = y.
+/// circulation: counter-clockwise, the trapezoidal integral of vt along the loop.
+struct Forces {
+  double cx = 0.0, cy = 0.0;
+  double circulation = 0.0;
+};
+Forces pressure_forces(const BodySurface& surface, double chord);
+
+}  // namespace segwave::flow

@@ -1,0 +1,141 @@
+#pragma once
+/// The Laplace operator for the perturbation potential on a linked segmented grid.
+///
+/// Discretisation (docs/flow.md): conservative (Galerkin flux) form, assembled element by
+/// element over the segment linking's unique physical cells (Linking::cells(), each overlap
+/// strip cell once) and its junction polygons (Linking::junction_polygons()):
+///  - quadrilateral cell: bilinear (Q1) isoparametric fluxes, 2 x 2 Gauss points; on a
+///    Cartesian grid this is the 9-point finite-difference stencil;
+///  - N-sided junction polygon: N linear triangles about its centroid, the centroid value
+///    eliminated (static condensation), so the polygon couples only its N grid points.
+/// The matrix is symmetric positive (semi-)definite: CHOLMOD, symbolic analysis once per
+/// topology (constructor), numeric factorisation per geometry (assemble()), any number of
+/// right-hand sides per factorisation (solve()).
+///
+/// Boundary conditions by fixed side: Neumann (outward normal derivative g, integrated
+/// along the side's edges with 2-point Gauss) or Dirichlet (values eliminated symmetrically).
+/// Without any Dirichlet point the constant is fixed by phi = 0 at the pinned point 0.
+///
+/// Wake cuts: a cut lies on an M connection (segment s, side sigma), along the line at
+/// depth 1 of that side (= the partner's matched side). The B side of the cut is the
+/// interior of s (cells between depth 1 and 2 of sigma), the A side the partner's interior.
+/// The potential stored at a cut point is the A-side value; phi_B = phi_A + jump[k], k the
+/// position along the side in normal order. The matrix never sees the cut: cells of the
+/// B side take their cut corners shifted by the jump, which moves to the right-hand side,
+/// so phi is linear in the jump (phi = phi_0 + J phi_1 from one factorisation) and any
+/// distribution jump(k) (the unsteady wake) is just another right-hand side.
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "segwave/grid/coordinates.hpp"
+#include "segwave/grid/linking.hpp"
+#include "segwave/grid/spec.hpp"
+
+namespace segwave::flow {
+
+enum class BcType { Neumann, Dirichlet };
+
+/// Boundary condition type of every side of every segment (only fixed sides are read).
+using SideConditions = std::vector<std::array<BcType, 4>>;
+/// All sides Neumann.
+SideConditions all_neumann(const grid::Linking& linking);
+
+/// A wake cut on the M connection (segment, side); see the file comment.
+struct WakeCut {
+  int segment = 0;  ///< 0-based segment owning side sigma (the B side)
+  grid::Side side = grid::Side::East;
+};
+
+/// A boundary edge: an edge of exactly one element, on a fixed side.
+struct BoundaryEdge {
+  int a = 0, b = 0;  ///< global points
+  int segment = 0;   ///< fixed side it lies on: 0-based segment ...
+  grid::Side side = grid::Side::South;  ///< ... and side
+  double nx = 0.0, ny = 0.0;            ///< unit normal out of the fluid domain (current geometry)
+  double length = 0.0;
+  BcType type = BcType::Neumann;
+};
+
+/// Data of one right-hand side.
+struct LaplaceData {
+  /// -Laplacian(phi) = source (empty: 0).
+  std::function<double(double x, double y)> source;
+  /// Outward normal derivative on Neumann edges at a point of the edge (empty: 0).
+  std::function<double(const BoundaryEdge& edge, double x, double y)> flux;
+  /// Values per global point, read at Dirichlet points (empty: 0).
+  std::vector<double> dirichlet;
+  /// Per cut, the jump per cut point (empty: 0; an inner vector may be empty too).
+  std::vector<std::vector<double>> jumps;
+};
+
+class LaplaceSolver {
+ public:
+  /// Topology: pattern, Dirichlet points, cut bookkeeping and the symbolic factorisation.
+  LaplaceSolver(const grid::Linking& linking, SideConditions conditions, std::vector<WakeCut> cuts = {});
+  ~LaplaceSolver();
+  LaplaceSolver(LaplaceSolver&&) noexcept;
+  LaplaceSolver& operator=(LaplaceSolver&&) noexcept;
+  LaplaceSolver(const LaplaceSolver&) = delete;
+  LaplaceSolver& operator=(const LaplaceSolver&) = delete;
+
+  /// Assembles the matrix for a geometry (element fluxes, boundary edges) and factorises it
+  /// numerically (the symbolic analysis is reused). Throws NumericalError on a folded cell
+  /// or a failed factorisation.
+  void assemble(const grid::Coordinates& xy);
+  /// Only the assembly (for benchmarks); factorise() then completes assemble().
+  void assemble_matrix(const grid::Coordinates& xy);
+  void factorise();
+
+  /// phi at every global point (A-side values at cut points) for each data set, all with
+  /// one factorisation.
+  std::vector<std::vector<double>> solve(const std::vector<LaplaceData>& data) const;
+  std::vector<double> solve(const LaplaceData& data) const { return solve(std::vector<LaplaceData>{data})[0]; }
+
+  const grid::Linking& linking() const { return *linking_; }
+  int n_unknowns() const { return n_unknowns_; }
+  /// Number of nonzeros of the stored (lower) triangle of the matrix.
+  long n_nonzeros() const;
+  bool is_dirichlet(int g) const { return unknown_[g] < 0; }
+  const std::vector<BoundaryEdge>& boundary_edges() const { return edges_; }
+  const std::vector<WakeCut>& cuts() const { return cuts_; }
+  /// Global points of cut c in normal order along its side (the jump's index k).
+  const std::vector<int>& cut_points(int c) const { return cut_points_[c]; }
+  /// Point pinned to 0 when there is no Dirichlet side (-1 otherwise).
+  int pinned_point() const { return pinned_; }
+
+ private:
+  struct Cholmod;
+  struct Element {
+    int n = 0;          ///< 4 (cell) or N (polygon)
+    int first = 0;      ///< offset into nodes_ / positions (n*n entries)
+  };
+  void element_matrix(int e, const grid::Coordinates& xy, std::vector<double>& K) const;
+
+  const grid::Linking* linking_;
+  SideConditions conditions_;
+  std::vector<WakeCut> cuts_;
+  std::vector<std::vector<int>> cut_points_;
+  std::vector<int> unknown_;  ///< per global point: unknown index or -1 (Dirichlet)
+  int n_unknowns_ = 0;
+  int pinned_ = -1;
+  std::vector<Element> elements_;
+  std::vector<int> nodes_;       ///< element nodes, concatenated
+  std::vector<int> node_pos_;   ///< per element node pair (row-major n*n): >= 0 matrix value, <= -2 coupling, -1 none
+  std::vector<int> coupling_row_, coupling_col_;  ///< unknown row, Dirichlet global point
+  std::vector<double> coupling_val_;
+  /// B-side elements of cuts: element, and per node the (cut, k) shift or -1.
+  struct Shifted {
+    int element = 0;
+    std::vector<std::array<int, 2>> shift;  ///< per node {cut, k}, cut = -1: none
+    std::vector<double> K;                  ///< element matrix (current geometry)
+  };
+  std::vector<Shifted> shifted_;
+  std::vector<BoundaryEdge> edges_;
+  std::vector<int> edge_element_;
+  grid::Coordinates xy_;  ///< geometry of the last assembly (for loads)
+  std::unique_ptr<Cholmod> chol_;
+};
+
+}  // namespace segwave::flow

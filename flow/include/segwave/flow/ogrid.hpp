@@ -1,0 +1,32 @@
+#pragma once
+/// O-grids about a closed body for the flow solver: one segment, the body on South
+/// (i = 1 at the trailing edge), a far-field circle on North, East matched to West
+/// (the self-matched cut line i = 1 from the trailing edge to the far field), generated
+/// by the grid library's elliptic generator (Laplace: nearly conformal, so the radial
+/// spacing grows geometrically by itself).
+#include <vector>
+
+#include "segwave/grid/coordinates.hpp"
+#include "segwave/grid/elliptic.hpp"
+#include "segwave/grid/linking.hpp"
+#include "segwave/grid/spec.hpp"
+
+namespace segwave::flow {
+
+struct OGrid {
+  grid::GridSpec spec;
+  grid::Linking linking;
+  grid::Coordinates xy;
+  grid::GenerationResult generation;
+};
+
+/// body: the n distinct points of the closed body loop from its trailing edge (any sense);
+/// far field: circle of `radius` about `centre`, point k at the angle of point 0 plus
+/// 2 pi k / n in the body's sense; n_radial points from body to far field. The initial
+/// grid joins body and far-field points by geometrically stretched straight lines; with
+/// `generate` the elliptic generator (Laplace) then relaxes it (warm start).
+/// Throws if the generator does not converge.
+OGrid make_o_grid(const std::vector<grid::Point>& body, grid::Point centre, double radius, int n_radial,
+                  bool generate = true);
+
+}  // namespace segwave::flow

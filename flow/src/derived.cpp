@@ -1,0 +1,163 @@
+// Velocities, surface pressure, forces and circulation from a potential solution.
+#include "segwave/flow/derived.hpp"
+
+#include <cmath>
+
+#include "segwave/grid/error.hpp"
+
+namespace segwave::flow {
+
+using grid::Coordinates;
+using grid::Linking;
+using grid::Side;
+
+namespace {
+
+int depth_from(const Linking& L, int s, Side side, int i, int j) {
+  switch (side) {
+    case Side::East: return L.il(s) - 1 - i;
+    case Side::West: return i;
+    case Side::North: return L.jl(s) - 1 - j;
+    default: return j;
+  }
+}
+int along(Side side, int i, int j) { return (side == Side::East || side == Side::West) ? j : i; }
+
+// Derivative at the middle / first / last of three points at abscissae (t0, t1, t2).
+double d_mid(double h1, double h2, double f0, double f1, double f2) {
+  return -h2 / (h1 * (h1 + h2)) * f0 + (h2 - h1) / (h1 * h2) * f1 + h1 / (h2 * (h1 + h2)) * f2;
+}
+double d_first(double h1, double h2, double f0, double f1, double f2) {
+  return -(2 * h1 + h2) / (h1 * (h1 + h2)) * f0 + (h1 + h2) / (h1 * h2) * f1 - h1 / (h2 * (h1 + h2)) * f2;
+}
+double d_last(double h1, double h2, double f0, double f1, double f2) {  // at t2
+  return h2 / (h1 * (h1 + h2)) * f0 - (h1 + h2) / (h1 * h2) * f1 + (2 * h2 + h1) / (h2 * (h1 + h2)) * f2;
+}
+
+}  // namespace
+
+double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
+                   const std::vector<std::vector<double>>& jumps, int s, int i, int j) {
+  const Linking& L = solver.linking();
+  double v = phi[L.global(s, i, j)];
+  for (std::size_t c = 0; c < solver.cuts().size() && c < jumps.size(); ++c) {
+    const WakeCut& cut = solver.cuts()[c];
+    if (cut.segment != s || jumps[c].empty()) continue;
+    if (depth_from(L, s, cut.side, i, j) <= 1) v += jumps[c][along(cut.side, i, j)];
+  }
+  return v;
+}
+
+PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
+                          const std::vector<std::vector<double>>& jumps) {
+  const Linking& L = solver.linking();
+  const int np = L.n_points();
+  PointField out;
+  out.x.assign(static_cast<std::size_t>(np), 0.0);
+  out.y.assign(static_cast<std::size_t>(np), 0.0);
+  for (int g = 0; g < np; ++g) {
+    if (L.kind(g) == grid::PointKind::Irregular) {
+      // Least-squares plane through the point and its edge neighbours.
+      double a11 = 0, a12 = 0, a22 = 0, r1 = 0, r2 = 0;
+      for (int n : L.irregular_neighbours(g)) {
+        const double dx = xy.x[n] - xy.x[g], dy = xy.y[n] - xy.y[g], df = phi[n] - phi[g];
+        a11 += dx * dx, a12 += dx * dy, a22 += dy * dy, r1 += dx * df, r2 += dy * df;
+      }
+      const double det = a11 * a22 - a12 * a12;
+      out.x[g] = (a22 * r1 - a12 * r2) / det;
+      out.y[g] = (-a12 * r1 + a11 * r2) / det;
+      continue;
+    }
+    const grid::LocalPoint p = L.kind(g) == grid::PointKind::Interior ? L.host(g) : L.copies(g).front();
+    const int s = p.segment, il = L.il(s), jl = L.jl(s);
+    auto derivative = [&](bool along_i, auto value) {
+      const int n = along_i ? il : jl, m = along_i ? p.i : p.j;
+      auto at = [&](int k) { return along_i ? value(k, p.j) : value(p.i, k); };
+      if (m > 0 && m < n - 1) return 0.5 * (at(m + 1) - at(m - 1));
+      if (m == 0) return 0.5 * (-3 * at(0) + 4 * at(1) - at(2));
+      return 0.5 * (3 * at(m) - 4 * at(m - 1) + at(m - 2));
+    };
+    auto fx = [&](int i, int j) { return xy.x[L.global(s, i, j)]; };
+    auto fy = [&](int i, int j) { return xy.y[L.global(s, i, j)]; };
+    auto fp = [&](int i, int j) { return local_value(solver, phi, jumps, s, i, j); };
+    const double xi_x = derivative(true, fx), xi_y = derivative(true, fy), xi_p = derivative(true, fp);
+    const double et_x = derivative(false, fx), et_y = derivative(false, fy), et_p = derivative(false, fp);
+    const double det = xi_x * et_y - et_x * xi_y;
+    out.x[g] = (et_y * xi_p - xi_y * et_p) / det;
+    out.y[g] = (-et_x * xi_p + xi_x * et_p) / det;
+  }
+  return out;
+}
+
+BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
+                         const std::vector<std::vector<double>>& jumps, int segment, Side side, double U,
+                         bool sharp_edge) {
+  const Linking& L = solver.linking();
+  BodySurface b;
+  const int il = L.il(segment), jl = L.jl(segment);
+  const int n = (side == Side::East || side == Side::West) ? jl : il;
+  std::vector<grid::LocalPoint> loc;
+  for (int k = 0; k < n; ++k) {
+    const grid::LocalPoint p = grid::side_local(segment, il, jl, side, k, 0);
+    const int g = L.global(p.segment, p.i, p.j);
+    loc.push_back(p);
+    b.points.push_back(g);
+    if (k > 0 && g == b.points.front()) {
+      b.closed = true;
+      break;
+    }
+  }
+  const int N = static_cast<int>(b.points.size()) - 1;
+  SEGWAVE_REQUIRE(N >= 3, "flow: body on segment " << segment + 1 << " side " << grid::side_name(side)
+                                                   << " has fewer than 4 points");
+  for (int k = 0; k <= N; ++k) {
+    b.x.push_back(xy.x[b.points[k]]);
+    b.y.push_back(xy.y[b.points[k]]);
+    b.phi.push_back(local_value(solver, phi, jumps, segment, loc[k].i, loc[k].j));
+  }
+  b.s.assign(static_cast<std::size_t>(N + 1), 0.0);
+  for (int k = 1; k <= N; ++k) b.s[k] = b.s[k - 1] + std::hypot(b.x[k] - b.x[k - 1], b.y[k] - b.y[k - 1]);
+  double area = 0;
+  for (int k = 0; k < N; ++k) area += b.x[k] * b.y[k + 1] - b.x[k + 1] * b.y[k];
+  b.orientation = area >= 0 ? 1.0 : -1.0;
+  const bool periodic = b.closed && !sharp_edge;
+  const double jump_end = b.phi[N] - b.phi[0];  // the cut's jump at point 0 (0 without a cut)
+  auto deriv = [&](const std::vector<double>& f, int k, double f_jump) {
+    if (k > 0 && k < N) return d_mid(b.s[k] - b.s[k - 1], b.s[k + 1] - b.s[k], f[k - 1], f[k], f[k + 1]);
+    if (periodic) {  // neighbours across the closing point
+      const double h1 = b.s[N] - b.s[N - 1], h2 = b.s[1] - b.s[0];
+      return d_mid(h1, h2, f[N - 1] - f_jump, f[0], f[1]);
+    }
+    if (k == 0) return d_first(b.s[1] - b.s[0], b.s[2] - b.s[1], f[0], f[1], f[2]);
+    return d_last(b.s[N - 1] - b.s[N - 2], b.s[N] - b.s[N - 1], f[N - 2], f[N - 1], f[N]);
+  };
+  for (int k = 0; k <= N; ++k) {
+    double tx = deriv(b.x, k, 0.0), ty = deriv(b.y, k, 0.0);
+    const double t = std::hypot(tx, ty);
+    tx /= t, ty /= t;
+    b.tx.push_back(tx);
+    b.ty.push_back(ty);
+    const double v = U * tx + deriv(b.phi, k, jump_end);
+    b.vt.push_back(v);
+    b.cp.push_back(U != 0.0 ? 1.0 - v * v / (U * U) : 0.0);
+  }
+  return b;
+}
+
+Forces pressure_forces(const BodySurface& b, double chord) {
+  Forces f;
+  const int N = static_cast<int>(b.points.size()) - 1;
+  for (int k = 0; k < N; ++k) {
+    const double dx = b.x[k + 1] - b.x[k], dy = b.y[k + 1] - b.y[k];
+    // Normal out of the body: to the right of the direction for a counter-clockwise loop.
+    const double nx = b.orientation * dy, ny = -b.orientation * dx;  // already scaled by the edge length
+    const double cp = 0.5 * (b.cp[k] + b.cp[k + 1]);
+    f.cx -= cp * nx / chord;
+    f.cy -= cp * ny / chord;
+    f.circulation += 0.5 * (b.vt[k] + b.vt[k + 1]) * (b.s[k + 1] - b.s[k]);
+  }
+  f.circulation *= b.orientation;
+  return f;
+}
+
+}  // namespace segwave::flow

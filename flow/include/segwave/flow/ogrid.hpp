@@ -18,6 +18,7 @@ struct OGrid {
   grid::Linking linking;
   grid::Coordinates xy;
   grid::GenerationResult generation;
+  int generated_rings = 0;  ///< j = 1..generated_rings came from the elliptic generator
 };
 
 /// body: the n distinct points of the closed body loop from its trailing edge (any sense);
@@ -25,8 +26,12 @@ struct OGrid {
 /// 2 pi k / n in the body's sense; n_radial points from body to far field. The initial
 /// grid joins body and far-field points by geometrically stretched straight lines; with
 /// `generate` the elliptic generator (Laplace) then relaxes it (warm start).
-/// Throws if the generator does not converge.
+/// The generator is used up to the circle r_in = generated_ratio * r_body (r_body =
+/// perimeter / 2 pi; the generator's fast solver stops converging near radius ratios of
+/// 20-30, see docs/flow.md); outside it the grid continues as log-polar rings (the
+/// conformal map of an annulus) with the same geometric growth, radial points split in
+/// proportion to log(radius). Throws if the generator does not converge.
 OGrid make_o_grid(const std::vector<grid::Point>& body, grid::Point centre, double radius, int n_radial,
-                  bool generate = true);
+                  bool generate = true, double generated_ratio = 4.0);
 
 }  // namespace segwave::flow

@@ -1,0 +1,131 @@
+// Flow solver: Joukowski and Karman-Trefftz sections in an unbounded stream, with the
+// Kutta condition, against the exact conformal-map solution (lift and surface cp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <string>
+
+#include "segwave/flow/ogrid.hpp"
+#include "segwave/flow/steady.hpp"
+#include "segwave/grid/curve.hpp"
+
+namespace {
+
+using namespace segwave;
+using grid::Point;
+using grid::Side;
+using cplx = std::complex<double>;
+constexpr double pi = std::numbers::pi;
+
+// Chord of a conformal section: the largest distance from the trailing edge z(c) = n c.
+double section_chord(const grid::ConformalSection& sec) {
+  const cplx te = sec.map(cplx(sec.c, 0.0));
+  auto dist = [&](double u) { return std::abs(sec.map(sec.circle_point(u)) - te); };
+  const int m = 20000;
+  int best = 1;
+  for (int k = 1; k < m; ++k)
+    if (dist(static_cast<double>(k) / m) > dist(static_cast<double>(best) / m)) best = k;
+  double lo = (best - 1.0) / m, hi = (best + 1.0) / m;  // golden-section refinement
+  for (int it = 0; it < 100; ++it) {
+    const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+    (dist(m1) < dist(m2) ? lo : hi) = dist(m1) < dist(m2) ? m1 : m2;
+  }
+  return dist(0.5 * (lo + hi));
+}
+
+struct FoilResult {
+  double cl = 0, cl_exact = 0, cd = 0, cp_error = 0, gamma = 0, gamma_exact = 0, kj = 0;
+  int unknowns = 0;
+};
+
+// The section turned nose-up by alpha in a stream U = 1 along +x; the exact flow is the
+// circle theorem in the zeta plane with the Kutta circulation
+// Gamma = -4 pi a U sin(alpha + beta), beta = -arg(c - centre), so (lift = -rho U Gamma)
+// C_L = 8 pi (a / chord) sin(alpha + beta) for any map with dz/dzeta -> 1 at infinity
+// (Joukowski and Karman-Trefftz both), chord = largest distance from the trailing edge.
+FoilResult foil(const grid::ConformalSection& sec, double alpha_deg, int n, double far_chords = 50.0) {
+  const double alpha = alpha_deg * pi / 180.0;
+  const cplx rot = std::polar(1.0, -alpha);
+  std::vector<Point> body;
+  std::vector<cplx> zeta;
+  for (int k = 0; k < n; ++k) {
+    zeta.push_back(sec.circle_point(static_cast<double>(k) / n));
+    const cplx z = rot * sec.map(zeta.back());
+    body.push_back({z.real(), z.imag()});
+  }
+  const double chord = section_chord(sec);
+  const cplx mid = rot * 0.5 * (sec.map(cplx(sec.c, 0.0)) + sec.map(sec.circle_point(0.5)));
+  const flow::OGrid og = flow::make_o_grid(body, {mid.real(), mid.imag()}, far_chords * chord,
+                                           static_cast<int>(std::lround(0.8 * n)) + 1);
+  flow::SteadyCase sc;
+  sc.U = 1.0;
+  sc.sides.resize(1);
+  sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
+  sc.sides[0][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
+  sc.cut = flow::WakeCut{0, Side::East};
+  sc.vortex_centre = {mid.real(), mid.imag()};
+  sc.chord = chord;
+  flow::SteadySolver solver(og.linking, sc);
+  const flow::SteadyResult r = solver.solve(og.xy);
+  FoilResult out;
+  const double a = sec.radius(), beta = -sec.trailing_edge_theta();
+  out.cl = r.lift_coefficient;
+  out.cd = r.drag_coefficient;
+  out.kj = r.kutta_joukowski_lift;
+  out.cl_exact = 8 * pi * a / chord * std::sin(alpha + beta);
+  out.gamma = r.circulation;
+  out.gamma_exact = -4 * pi * a * std::sin(alpha + beta);
+  out.unknowns = r.unknowns;
+  // Exact surface speed |dF/dzeta| / |dz/dzeta|; the trailing edge itself (0/0) is skipped.
+  for (int k = 1; k < n; ++k) {
+    const cplx zr = zeta[k] - sec.centre;
+    const cplx dF = std::polar(1.0, -alpha) - a * a * std::polar(1.0, alpha) / (zr * zr) +
+                    out.gamma_exact / (cplx(0, 2 * pi) * zr);
+    const double q = std::abs(dF) / std::abs(sec.derivative(zeta[k]));
+    out.cp_error = std::max(out.cp_error, std::abs(r.surface.cp[k] - (1 - q * q)));
+  }
+  return out;
+}
+
+struct FoilCase {
+  const char* name;
+  grid::ConformalSection section;
+  double alpha_deg;
+};
+
+grid::ConformalSection karman_trefftz(double eps, double delta, double tau_deg) {
+  return {{-eps, delta}, 1.0, tau_deg * pi / 180.0};
+}
+
+}  // namespace
+
+class FlowFoil : public ::testing::TestWithParam<FoilCase> {};
+
+TEST_P(FlowFoil, LiftAndPressureMatchTheConformalMap) {
+  const FoilCase& c = GetParam();
+  const FoilResult coarse = foil(c.section, c.alpha_deg, 96), fine = foil(c.section, c.alpha_deg, 192);
+  const double e_coarse = std::abs(coarse.cl / coarse.cl_exact - 1), e_fine = std::abs(fine.cl / fine.cl_exact - 1);
+  std::printf("%s alpha %.1f: CL exact %.5f; n=96: %.5f (err %.3e, KJ %.5f, CD %.2e, cp err %.3e); n=192: %.5f (err "
+              "%.3e, KJ %.5f, CD %.2e, cp err %.3e), unknowns %d\n",
+              c.name, c.alpha_deg, fine.cl_exact, coarse.cl, e_coarse, coarse.kj, coarse.cd, coarse.cp_error, fine.cl,
+              e_fine, fine.kj, fine.cd, fine.cp_error, fine.unknowns);
+  EXPECT_LT(e_fine, 0.005);                                  // within 0.5% at the default n = 192
+  EXPECT_GT(std::log2(e_coarse / e_fine), 1.6);              // converging at about second order
+  EXPECT_GT(std::log2(coarse.cp_error / fine.cp_error), 1.6);  // max surface cp error
+  EXPECT_LT(fine.cp_error, 0.1);
+  EXPECT_LT(std::abs(fine.cd), 2e-3);                          // d'Alembert
+  EXPECT_NEAR(fine.kj, fine.cl, 2e-3 * std::abs(fine.cl_exact) + 1e-4);  // Kutta-Joukowski vs pressure
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Sections, FlowFoil,
+    ::testing::Values(FoilCase{"Joukowski 0.1/0", grid::joukowski(0.1, 0.0), 2.0},
+                      FoilCase{"Joukowski 0.1/0", grid::joukowski(0.1, 0.0), 5.0},
+                      FoilCase{"Joukowski 0.1/0", grid::joukowski(0.1, 0.0), 10.0},
+                      FoilCase{"Joukowski 0.1/0.1", grid::joukowski(0.1, 0.1), 0.0},
+                      FoilCase{"Joukowski 0.1/0.1", grid::joukowski(0.1, 0.1), 5.0},
+                      FoilCase{"Karman-Trefftz 0.1/0.05/10deg", karman_trefftz(0.1, 0.05, 10.0), 0.0},
+                      FoilCase{"Karman-Trefftz 0.1/0.05/10deg", karman_trefftz(0.1, 0.05, 10.0), 5.0},
+                      FoilCase{"Karman-Trefftz 0.1/0.05/10deg", karman_trefftz(0.1, 0.05, 10.0), 10.0}));

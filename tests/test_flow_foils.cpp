@@ -19,22 +19,6 @@ using grid::Side;
 using cplx = std::complex<double>;
 constexpr double pi = std::numbers::pi;
 
-// Chord of a conformal section: the largest distance from the trailing edge z(c) = n c.
-double section_chord(const grid::ConformalSection& sec) {
-  const cplx te = sec.map(cplx(sec.c, 0.0));
-  auto dist = [&](double u) { return std::abs(sec.map(sec.circle_point(u)) - te); };
-  const int m = 20000;
-  int best = 1;
-  for (int k = 1; k < m; ++k)
-    if (dist(static_cast<double>(k) / m) > dist(static_cast<double>(best) / m)) best = k;
-  double lo = (best - 1.0) / m, hi = (best + 1.0) / m;  // golden-section refinement
-  for (int it = 0; it < 100; ++it) {
-    const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
-    (dist(m1) < dist(m2) ? lo : hi) = dist(m1) < dist(m2) ? m1 : m2;
-  }
-  return dist(0.5 * (lo + hi));
-}
-
 struct FoilResult {
   double cl = 0, cl_exact = 0, cd = 0, cp_error = 0, gamma = 0, gamma_exact = 0, kj = 0;
   int unknowns = 0;
@@ -55,7 +39,7 @@ FoilResult foil(const grid::ConformalSection& sec, double alpha_deg, int n, doub
     const cplx z = rot * sec.map(zeta.back());
     body.push_back({z.real(), z.imag()});
   }
-  const double chord = section_chord(sec);
+  const double chord = flow::conformal_chord(sec);
   const cplx mid = rot * 0.5 * (sec.map(cplx(sec.c, 0.0)) + sec.map(sec.circle_point(0.5)));
   const flow::OGrid og = flow::make_o_grid(body, {mid.real(), mid.imag()}, far_chords * chord,
                                            static_cast<int>(std::lround(0.8 * n)) + 1);

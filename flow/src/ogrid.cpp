@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "segwave/grid/error.hpp"
@@ -114,6 +115,24 @@ OGrid make_o_grid(const std::vector<Point>& body, Point centre, double radius, i
     }
   og.generated_rings = m_in + 1;
   return og;
+}
+
+double conformal_chord(const grid::ConformalSection& sec) {
+  const std::complex<double> te = sec.map(std::complex<double>(sec.c, 0.0));
+  auto dist = [&](double u) { return std::abs(sec.map(sec.circle_point(u)) - te); };
+  const int m = 20000;
+  int best = 1;
+  for (int k = 1; k < m; ++k)
+    if (dist(static_cast<double>(k) / m) > dist(static_cast<double>(best) / m)) best = k;
+  double lo = (best - 1.0) / m, hi = (best + 1.0) / m;
+  for (int it = 0; it < 100; ++it) {
+    const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+    if (dist(m1) < dist(m2))
+      lo = m1;
+    else
+      hi = m2;
+  }
+  return dist(0.5 * (lo + hi));
 }
 
 }  // namespace segwave::flow

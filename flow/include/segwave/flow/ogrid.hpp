@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "segwave/grid/coordinates.hpp"
+#include "segwave/grid/curve.hpp"
 #include "segwave/grid/elliptic.hpp"
 #include "segwave/grid/linking.hpp"
 #include "segwave/grid/spec.hpp"
@@ -33,5 +34,9 @@ struct OGrid {
 /// proportion to log(radius). Throws if the generator does not converge.
 OGrid make_o_grid(const std::vector<grid::Point>& body, grid::Point centre, double radius, int n_radial,
                   bool generate = true, double generated_ratio = 4.0);
+
+/// Chord of a conformal (Joukowski / Karman-Trefftz) section: the largest distance from the
+/// trailing edge z(c) to a point of the section (dense sampling, golden-section refinement).
+double conformal_chord(const grid::ConformalSection& section);
 
 }  // namespace segwave::flow

@@ -1,0 +1,135 @@
+// Flow solver: NACA 0012 at 5 degrees in an unbounded stream (cases/naca0012_steady, cut
+// down), against thin-airfoil theory 2 pi alpha and a Hess-Smith panel method computed here.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "segwave/grid/curve.hpp"
+
+namespace {
+
+using namespace segwave;
+constexpr double pi = std::numbers::pi;
+
+// Hess-Smith panel method (constant-strength source panels plus one uniform vortex
+// sheet, Kutta: equal and opposite tangential velocity on the two trailing-edge panels);
+// the section is placed at the angle of attack, stream U = 1 along +x. Returns C_L from
+// Kutta-Joukowski, -2 Gamma / (U c), Gamma counter-clockwise = gamma * perimeter.
+double hess_smith_cl(const std::string& digits, double alpha_deg, int n) {
+  const grid::Curve c = grid::make_naca(digits, true, {1.0, alpha_deg, {0.0, 0.0}});
+  std::vector<grid::Point> p;
+  for (int k = 0; k <= n; ++k) p.push_back(c.point_at_parameter(static_cast<double>(k) / n));  // closed: p[n] = p[0]
+  std::vector<double> mx(n), my(n), tx(n), ty(n), len(n);
+  for (int j = 0; j < n; ++j) {
+    const double dx = p[j + 1].x - p[j].x, dy = p[j + 1].y - p[j].y;
+    len[j] = std::hypot(dx, dy);
+    tx[j] = dx / len[j], ty[j] = dy / len[j];
+    mx[j] = 0.5 * (p[j].x + p[j + 1].x), my[j] = 0.5 * (p[j].y + p[j + 1].y);
+  }
+  // Velocity at control point i of unit source / unit (counter-clockwise) vortex density on panel j.
+  auto influence = [&](int i, int j, double& su, double& sv, double& vu, double& vv) {
+    const double ex = -ty[j], ey = tx[j];  // left normal (into the body for a counter-clockwise loop)
+    const double rx = mx[i] - p[j].x, ry = my[i] - p[j].y;
+    const double xi = rx * tx[j] + ry * ty[j], eta = rx * ex + ry * ey;
+    const double r1 = std::hypot(xi, eta), r2 = std::hypot(xi - len[j], eta);
+    const double beta = i == j ? -pi : std::atan2(eta, xi - len[j]) - std::atan2(eta, xi);
+    const double lg = std::log(r1 / r2);
+    su = (lg * tx[j] + beta * ex) / (2 * pi), sv = (lg * ty[j] + beta * ey) / (2 * pi);
+    vu = (-beta * tx[j] + lg * ex) / (2 * pi), vv = (-beta * ty[j] + lg * ey) / (2 * pi);
+  };
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n + 1);
+  for (int i = 0; i < n; ++i) {
+    const double nx = ty[i], ny = -tx[i];  // outward normal
+    for (int j = 0; j < n; ++j) {
+      double su, sv, vu, vv;
+      influence(i, j, su, sv, vu, vv);
+      A(i, j) = su * nx + sv * ny;
+      A(i, n) += vu * nx + vv * ny;
+      if (i == 0 || i == n - 1) {
+        A(n, j) += su * tx[i] + sv * ty[i];
+        A(n, n) += vu * tx[i] + vv * ty[i];
+      }
+    }
+    b(i) = -nx;
+    if (i == 0 || i == n - 1) b(n) -= tx[i];
+  }
+  const Eigen::VectorXd x = A.partialPivLu().solve(b);
+  double perimeter = 0;
+  for (double l : len) perimeter += l;
+  return -2.0 * x(n) * perimeter;
+}
+
+}  // namespace
+
+TEST(FlowNaca, HessSmithPanelMethodConverges) {
+  const double c1 = hess_smith_cl("0012", 5.0, 200), c2 = hess_smith_cl("0012", 5.0, 400),
+               c3 = hess_smith_cl("0012", 5.0, 800);
+  std::printf("Hess-Smith NACA 0012 at 5 deg: CL %.5f (200 panels), %.5f (400), %.5f (800); first-order "
+              "extrapolation %.5f\n", c1, c2, c3, 2 * c3 - c2);
+  EXPECT_NEAR(c1, c2, 2e-3);
+  EXPECT_LT(std::abs(c3 - c2), std::abs(c2 - c1));
+  EXPECT_NEAR(c2, 0.60, 0.02);  // published inviscid values for NACA 0012 at 5 degrees are ~0.60
+}
+
+TEST(FlowNaca, Naca0012AtFiveDegreesCaseMatchesPanelMethod) {
+  namespace fs = std::filesystem;
+  // The case file, cut down: fewer points, same far field and conditions.
+  std::ifstream in(fs::path(SEGWAVE_SOURCE_DIR) / "cases/naca0012_steady/input.toml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  auto replace = [&](const std::string& key, const std::string& value) {
+    const auto a = text.find("\n" + key + " = ");
+    ASSERT_NE(a, std::string::npos) << key;
+    const auto e = text.find('\n', a + 1);
+    text.replace(a + 1, e - a - 1, key + " = " + value);
+  };
+  replace("points", "128");
+  replace("radial_points", "103");
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_flow_naca";
+  fs::create_directories(dir);
+  std::ofstream(dir / "input.toml") << text;
+  std::ostringstream out, err;
+  const int rc = app::run_segwave({"run", (dir / "input.toml").string(), "--out", (dir / "out").string()}, out, err);
+  ASSERT_EQ(rc, 0) << err.str();
+  nlohmann::json j;
+  std::ifstream(dir / "out/summary.json") >> j;
+  const double cl = j["lift_coefficient"].get<double>(), cd = j["drag_coefficient"].get<double>();
+  // Panel value extrapolated to zero panel size (the method converges at first order here).
+  const double panel = 2 * hess_smith_cl("0012", 5.0, 800) - hess_smith_cl("0012", 5.0, 400), thin = 2 * pi * 5.0 * pi / 180.0;
+  std::printf("NACA 0012 5 deg (128 x 103): CL %.5f, CD %.2e, KJ %.5f; panel %.5f; thin airfoil %.5f\n", cl, cd,
+              j["kutta_joukowski_lift_coefficient"].get<double>(), panel, thin);
+  EXPECT_NEAR(cl, panel, 0.0025 * panel);
+  EXPECT_GT(cl, thin * 1.05);  // thickness raises the lift slope above 2 pi (about 10% for 12%)
+  EXPECT_LT(cl, thin * 1.15);
+  EXPECT_LT(std::abs(cd), 2e-3);
+  EXPECT_TRUE(fs::exists(dir / "out/surface.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/flow.vtm"));
+  EXPECT_TRUE(fs::exists(dir / "out/flow_1.vts"));
+}
+
+TEST(FlowNaca, RunCommandHelpAndInputErrors) {
+  namespace fs = std::filesystem;
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_segwave({"run", "--help"}, out, err), 0);
+  EXPECT_NE(out.str().find("summary.json"), std::string::npos);
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_flow_naca_errors";
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.toml") << "[body]\nsection = \"naca\"\npoints = 8\n[[boundary]]\nsegment = 1\n"
+                                     "side = \"south\"\ncondition = \"slip\"\n";
+  std::ostringstream out2, err2;
+  EXPECT_EQ(app::run_segwave({"run", (dir / "bad.toml").string(), "--out", (dir / "out").string()}, out2, err2), 1);
+  const std::string e = err2.str();
+  EXPECT_NE(e.find("bad.toml:3: body.points: 8 (need >= 16)"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.toml:7: boundary.condition: 'slip'"), std::string::npos) << e;
+  EXPECT_NE(e.find("no [[boundary]] for segment 1 side North"), std::string::npos) << e;
+}

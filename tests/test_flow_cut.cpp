@@ -1,0 +1,195 @@
+// Flow solver: wake cuts. A jump varying along the cut (the interface the unsteady wake
+// uses), a cut on a connection between two different segments, and re-assembly after
+// the grid moves (one symbolic analysis, new numeric factorisations).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "segwave/flow/derived.hpp"
+#include "segwave/flow/laplace.hpp"
+#include "segwave/flow/ogrid.hpp"
+#include "segwave/grid/coordinates.hpp"
+
+namespace {
+
+using namespace segwave;
+using grid::Point;
+using grid::Side;
+constexpr double pi = std::numbers::pi;
+
+double theta_of(double x, double y) {
+  double t = std::atan2(y, x);
+  if (t < 0) t += 2 * pi;
+  return t;
+}
+
+// phi = sin(x) e^(y/2) + (a + b ln r) theta / (2 pi), theta in [0, 2 pi) from the cut
+// along the positive x axis: the jump a + b ln r varies along the cut, the normal
+// derivative is continuous across it, and (a + b ln r) theta is harmonic, so
+// -Laplacian(phi) = (3/4) sin(x) e^(y/2).
+constexpr double ja = 0.3, jb = 0.5;
+double vphi(double x, double y, double th) {
+  return std::sin(x) * std::exp(0.5 * y) + (ja + jb * 0.5 * std::log(x * x + y * y)) * th / (2 * pi);
+}
+void vgrad(double x, double y, double th, double& px, double& py) {
+  const double r2 = x * x + y * y, g = ja + jb * 0.5 * std::log(r2);
+  // grad(theta) = (-y, x) / r^2, grad(ln r) = (x, y) / r^2
+  px = std::cos(x) * std::exp(0.5 * y) + (jb * x / r2 * th + g * (-y / r2)) / (2 * pi);
+  py = 0.5 * std::sin(x) * std::exp(0.5 * y) + (jb * y / r2 * th + g * (x / r2)) / (2 * pi);
+}
+
+double varying_jump_error(int n) {
+  std::vector<Point> body;
+  for (int k = 0; k < n; ++k) body.push_back({std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)});
+  const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1);
+  const grid::Linking& L = og.linking;
+  auto sides = flow::all_neumann(L);
+  sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::LaplaceSolver solver(L, sides, {flow::WakeCut{0, Side::East}});
+  solver.assemble(og.xy);
+  const auto& cut = solver.cut_points(0);
+  auto th_point = [&](int g) {
+    const double t = theta_of(og.xy.x[g], og.xy.y[g]);
+    return (std::find(cut.begin(), cut.end(), g) != cut.end() || t > 2 * pi - 1e-9) ? 0.0 : t;
+  };
+  flow::LaplaceData d;
+  d.source = [](double x, double y) { return 0.75 * std::sin(x) * std::exp(0.5 * y); };
+  d.flux = [](const flow::BoundaryEdge& e, double x, double y) {  // Gauss points lie inside edges: theta's branch is right
+    double px, py;
+    vgrad(x, y, theta_of(x, y), px, py);
+    return px * e.nx + py * e.ny;
+  };
+  d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
+  for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = vphi(og.xy.x[g], og.xy.y[g], th_point(g));
+  std::vector<double> jump;
+  for (int g : cut) jump.push_back(ja + jb * 0.5 * std::log(og.xy.x[g] * og.xy.x[g] + og.xy.y[g] * og.xy.y[g]));
+  d.jumps = {jump};
+  const auto phi = solver.solve(d);
+  double e = 0;
+  for (int g = 0; g < L.n_points(); ++g) e = std::max(e, std::abs(phi[g] - vphi(og.xy.x[g], og.xy.y[g], th_point(g))));
+  return e;
+}
+
+// Annulus 1 < r < R in two segments (upper and lower half), log-polar, n points around:
+// segment 1 East matched to segment 2 West at theta = pi, segment 2 East matched to
+// segment 1 West at theta = 0, where the cut lies (B side: segment 2).
+struct TwoSegment {
+  grid::Linking linking;
+  grid::Coordinates xy;
+};
+TwoSegment two_segment_annulus(int n) {
+  const int h = n / 2, m = n / 4 + 1;
+  auto r_of = [&](int j) { return std::exp(2 * pi * j / n); };
+  auto pt = [&](int I, int j) { return Point{r_of(j) * std::cos(2 * pi * I / n), r_of(j) * std::sin(2 * pi * I / n)}; };
+  grid::GridSpec spec;
+  for (int s = 0; s < 2; ++s) {
+    grid::SegmentSpec seg;
+    seg.number = s + 1;
+    seg.il = h + 2;
+    seg.jl = m;
+    for (int i = 0; i < seg.il; ++i) {
+      seg.side(Side::South).points.push_back(pt(s * h + i, 0));
+      seg.side(Side::North).points.push_back(pt(s * h + i, m - 1));
+    }
+    seg.side(Side::South).ntyp = seg.side(Side::North).ntyp = 1;
+    seg.side(Side::East) = {0, 2 - s, static_cast<int>(Side::West), 0, 0, {}};
+    seg.side(Side::West) = {0, 2 - s, static_cast<int>(Side::East), 0, 0, {}};
+    spec.segments.push_back(seg);
+  }
+  TwoSegment t{grid::Linking::build(spec), {}};
+  t.xy.x.resize(static_cast<std::size_t>(t.linking.n_points()));
+  t.xy.y.resize(t.xy.x.size());
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < h + 2; ++i) {
+        const Point p = pt(s * h + i, j);
+        const int g = t.linking.global(s, i, j);
+        t.xy.x[g] = p.x, t.xy.y[g] = p.y;
+      }
+  return t;
+}
+
+struct PhiGradErrors {
+  double phi = 0, grad = 0;
+};
+
+// Cylinder with circulation Gamma on the two-segment annulus, exact far field.
+PhiGradErrors two_segment_cylinder(int n, double gamma) {
+  const TwoSegment t = two_segment_annulus(n);
+  const grid::Linking& L = t.linking;
+  auto sides = flow::all_neumann(L);
+  for (auto& s : sides) s[grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::LaplaceSolver solver(L, sides, {flow::WakeCut{1, Side::East}});
+  solver.assemble(t.xy);
+  const auto& cut = solver.cut_points(0);
+  auto th_point = [&](int g) {
+    const double th = theta_of(t.xy.x[g], t.xy.y[g]);
+    return (std::find(cut.begin(), cut.end(), g) != cut.end() || th > 2 * pi - 1e-9) ? 0.0 : th;
+  };
+  auto exact = [&](double x, double y, double th) { return x / (x * x + y * y) + gamma * th / (2 * pi); };
+  flow::LaplaceData d;
+  d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side == Side::South ? -e.nx : 0.0; };
+  d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
+  for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = exact(t.xy.x[g], t.xy.y[g], th_point(g));
+  d.jumps = {std::vector<double>(cut.size(), gamma)};
+  const auto phi = solver.solve(d);
+  const auto grad = flow::point_gradient(solver, t.xy, phi, d.jumps);
+  PhiGradErrors e;
+  for (int g = 0; g < L.n_points(); ++g) {
+    const double x = t.xy.x[g], y = t.xy.y[g], r2 = x * x + y * y;
+    e.phi = std::max(e.phi, std::abs(phi[g] - exact(x, y, th_point(g))));
+    const double ex = (y * y - x * x) / (r2 * r2) - gamma * y / (2 * pi * r2);
+    const double ey = -2 * x * y / (r2 * r2) + gamma * x / (2 * pi * r2);
+    e.grad = std::max(e.grad, std::hypot(grad.x[g] - ex, grad.y[g] - ey));
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST(FlowCut, JumpVaryingAlongTheCutIsSecondOrder) {
+  const double e1 = varying_jump_error(32), e2 = varying_jump_error(64), e3 = varying_jump_error(128);
+  const double p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+  std::printf("varying jump: phi errors %.3e %.3e %.3e (orders %.3f %.3f)\n", e1, e2, e3, p1, p2);
+  EXPECT_NEAR(p2, 2.0, 0.2);
+  EXPECT_GT(p1, 1.7);
+}
+
+TEST(FlowCut, CutBetweenTwoSegmentsIsSecondOrder) {
+  const double gamma = -2 * pi;
+  const PhiGradErrors e1 = two_segment_cylinder(32, gamma), e2 = two_segment_cylinder(64, gamma),
+                      e3 = two_segment_cylinder(128, gamma);
+  const double p = std::log2(e2.phi / e3.phi), g = std::log2(e2.grad / e3.grad);
+  std::printf("two-segment cylinder: phi errors %.3e %.3e %.3e (order %.3f); grad %.3e %.3e %.3e (order %.3f)\n", e1.phi,
+              e2.phi, e3.phi, p, e1.grad, e2.grad, e3.grad, g);
+  EXPECT_NEAR(p, 2.0, 0.2);
+  EXPECT_NEAR(g, 2.0, 0.3);
+}
+
+TEST(FlowCut, ReassemblyOnAMovedGridMatchesAFreshSolver) {
+  TwoSegment t = two_segment_annulus(64);
+  const grid::Linking& L = t.linking;
+  auto sides = flow::all_neumann(L);
+  for (auto& s : sides) s[grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::LaplaceSolver reused(L, sides, {flow::WakeCut{1, Side::East}});
+  reused.assemble(t.xy);
+  for (int g = 0; g < L.n_points(); ++g)  // move the free points
+    if (L.kind(g) != grid::PointKind::Fixed) {
+      const double r = std::hypot(t.xy.x[g], t.xy.y[g]), f = 1.0 + 0.02 * std::sin(3 * r) * t.xy.y[g] / r;
+      t.xy.x[g] *= f, t.xy.y[g] *= f;
+    }
+  reused.assemble(t.xy);
+  flow::LaplaceSolver fresh(L, sides, {flow::WakeCut{1, Side::East}});
+  fresh.assemble(t.xy);
+  flow::LaplaceData d;
+  d.source = [](double x, double y) { return x * y; };
+  d.flux = [](const flow::BoundaryEdge& e, double, double) { return -e.nx; };
+  d.jumps = {std::vector<double>(reused.cut_points(0).size(), 0.7)};
+  const auto a = reused.solve(d), b = fresh.solve(d);
+  double diff = 0, scale = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) diff = std::max(diff, std::abs(a[k] - b[k])), scale = std::max(scale, std::abs(b[k]));
+  EXPECT_LT(diff, 1e-12 * scale);
+  EXPECT_GT(scale, 0.1);
+}

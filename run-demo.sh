@@ -1,29 +1,39 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing (Debian 12, as root), builds segwave in Release
-# and runs the richest grid case available, writing its outputs under out/demo/.
-# Idempotent; quick when everything is already built.
+# The main job: installs what is missing (Debian 12, as root), builds segwave in Release,
+# runs the seed's example grids and draws each with `segwave plot`, writing everything under
+# out/demo/<run>/. Idempotent (each run directory is rewritten); quick when already built.
 set -euo pipefail
 cd "$(dirname "$0")"
 ./scripts/install-deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
+(( jobs > 2 )) && jobs=2
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs" --target segwave
 bin=build/release/cases/segwave
 out=out/demo
 mkdir -p "$out"
 
-# The richest grid case present: the seed's C-grid or foil-in-rectangle examples when
-# they exist, else the quarter annulus.
-case_input=""
-for c in cases/foil_in_rectangle/*.inp cases/c_grid_foil/*.inp cases/quarter_annulus/quarter_annulus.toml; do
-  if [[ -f "$c" ]]; then case_input="$c"; break; fi
+# name | grid arguments | plot arguments
+runs=(
+  "foil_in_rectangle|cases/foil_in_rectangle/foil_in_rectangle.inp|--title|Example 4: foil in a rectangle (free-surface topology)|--layout|11:0:4 10:2:4 9:4:4 12:0:2 1:1:2 2:2:3 3:3:2 4:2:1 8:4:2 5:0:0 6:2:0 7:4:0"
+  "c_grid_foil_control|cases/c_grid_foil/c_grid_foil.inp|--title|Example 1: C-grid with spacing control|--layout|1:0:0 2:1:1 3:2:0 4:1:-0.3|--zoom|-0.5|2.0|-0.8|0.8"
+  "c_grid_foil_no_control|cases/c_grid_foil/c_grid_foil.inp --no-control|--title|Example 1: C-grid without control|--layout|1:0:0 2:1:1 3:2:0 4:1:-0.3|--zoom|-0.5|2.0|-0.8|0.8"
+)
+pngs=()
+for r in "${runs[@]}"; do
+  IFS='|' read -r -a f <<<"$r"
+  name=${f[0]}
+  read -r -a grid_args <<<"${f[1]}"
+  plot_args=("${f[@]:2}")
+  rm -rf "${out:?}/$name"
+  echo "run-demo: segwave grid ${grid_args[*]} --out $out/$name"
+  "$bin" grid "${grid_args[@]}" --out "$out/$name" | tail -n 4
+  if "$bin" plot "$out/$name" --prefix "$name" "${plot_args[@]}" >/dev/null; then
+    pngs+=("$out/$name/${name}_physical.png" "$out/$name/${name}_computational.png")
+  else
+    echo "run-demo: no pictures for $name (grid outputs are complete)"
+  fi
 done
-echo "run-demo: segwave grid $case_input --out $out/grid"
-"$bin" grid "$case_input" --out "$out/grid"
-if [[ -f postprocess/scripts/plot_grid.py ]] && /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
-  /usr/bin/python3 postprocess/scripts/plot_grid.py "$out/grid" || echo "run-demo: plotting failed (grid outputs are complete)"
-fi
 echo
-echo "run-demo: outputs in $out/grid:"
-ls -1 "$out/grid" | sed 's/^/  /'
-echo "Open $out/grid/grid.vtm in ParaView; grid.xyz is Plot3D (2D multi-block, formatted)."
+echo "run-demo: grids (grid.xyz Plot3D, grid.vtm for ParaView, quality.json) in $out/<run>/; pictures:"
+for p in "${pngs[@]}"; do echo "  $p"; done

@@ -2,6 +2,7 @@
 
 #include "algebraic_command.hpp"
 #include "commands.hpp"
+#include "plot_command.hpp"
 #include "segwave/grid/error.hpp"
 
 namespace segwave::app {
@@ -23,6 +24,7 @@ int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::os
   subs.push_back(add_grid_command(app));
   subs.push_back(add_distribute_command(app));
   subs.push_back(add_algebraic_command(app));
+  subs.push_back(add_plot_command(app));
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);

@@ -13,11 +13,14 @@ bin=build/release/cases/segwave
 out=out/demo
 mkdir -p "$out"
 
-# name | grid arguments | plot arguments
+# name | grid arguments | plot arguments: Example 4 (the free-surface case's topology), Example 1
+# with and without spacing control, Examples 2 and 3.
 runs=(
   "foil_in_rectangle|cases/foil_in_rectangle/foil_in_rectangle.inp|--title|Example 4: foil in a rectangle (free-surface topology)|--layout|11:0:4 10:2:4 9:4:4 12:0:2 1:1:2 2:2:3 3:3:2 4:2:1 8:4:2 5:0:0 6:2:0 7:4:0"
   "c_grid_foil_control|cases/c_grid_foil/c_grid_foil.inp|--title|Example 1: C-grid with spacing control|--layout|1:0:0 2:1:1 3:2:0 4:1:-0.3|--zoom|-0.5|2.0|-0.8|0.8"
   "c_grid_foil_no_control|cases/c_grid_foil/c_grid_foil.inp --no-control|--title|Example 1: C-grid without control|--layout|1:0:0 2:1:1 3:2:0 4:1:-0.3|--zoom|-0.5|2.0|-0.8|0.8"
+  "slotted_foil|cases/slotted_foil/slotted_foil.inp|--title|Example 2: C-grid for foil with slot|--layout|1:0:0 2:1:1 3:2:0 4:1:-0.3|--zoom|-0.3|1.5|-0.6|0.6"
+  "tri_element|cases/tri_element/tri_element.inp|--title|Example 3: tri-element foil|--layout|$(cat cases/tri_element/tri_element_layout.txt)|--zoom|-0.4|2.0|-0.8|0.8"
 )
 pngs=()
 for r in "${runs[@]}"; do

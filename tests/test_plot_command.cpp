@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -87,4 +88,27 @@ TEST(PlotCommand, MissingRunDirectoryOrFileIsAnErrorNamingThePath) {
   EXPECT_EQ(segwave_run({"plot", empty.string()}, out, err), 1);
   EXPECT_NE(err.find((empty / "restart.sgw").string()), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(empty / "grid_physical.png"));
+}
+
+TEST(PlotCommand, NoPythonWithMatplotlibIsAClearErrorAndNonZeroExit) {
+  // Simulate a machine without matplotlib: with PYTHONHOME pointing nowhere no Python
+  // interpreter can start, so none of the candidates imports matplotlib.
+  const fs::path run = fresh_dir("qa_run_nompl");
+  const std::string toml = (fs::path(SEGWAVE_SOURCE_DIR) / "cases/quarter_annulus/quarter_annulus.toml").string();
+  std::string out, err;
+  ASSERT_EQ(segwave_run({"grid", toml, "--out", run.string()}, out, err), 0) << out << err;
+  const char* old_home = std::getenv("PYTHONHOME");
+  const std::string saved = old_home != nullptr ? old_home : "";
+  const char* old_python = std::getenv("SEGWAVE_PYTHON");
+  const std::string saved_python = old_python != nullptr ? old_python : "";
+  ::setenv("PYTHONHOME", "/nonexistent/segwave-test", 1);
+  ::unsetenv("SEGWAVE_PYTHON");
+  const int status = segwave_run({"plot", run.string()}, out, err);
+  if (old_home != nullptr) ::setenv("PYTHONHOME", saved.c_str(), 1);
+  else ::unsetenv("PYTHONHOME");
+  if (old_python != nullptr) ::setenv("SEGWAVE_PYTHON", saved_python.c_str(), 1);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(err.find("no Python interpreter with matplotlib found"), std::string::npos) << err;
+  EXPECT_NE(err.find("SEGWAVE_PYTHON"), std::string::npos) << err;  // says how to fix it
+  EXPECT_FALSE(fs::exists(run / "grid_physical.png"));
 }

@@ -227,8 +227,9 @@ def plot_computational(segs, path, title, columns, layout=None):
             dx = {1: -off, 2: 0, 3: off, 4: 0}[side]
             dy = {1: 0, 2: -off, 3: 0, 4: off}[side]
             ax.text(px + dx, py + dy, f"{side}{'F' if ntyp else 'M'}", fontsize=7, ha="center", va="center")
+        small = w < 0.5  # narrow: keep the number and size clear of the E/W side labels
         ax.text(x0 + w / 2, y0 + h / 2, f"{k + 1}\n{s['il']} x {s['jl']}", ha="center", va="center",
-                fontsize=10, weight="bold")
+                fontsize=7 if small else 10, weight="bold")
     drawn = set()
     for k, s in enumerate(segs):
         for side in (1, 2, 3, 4):

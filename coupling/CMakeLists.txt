@@ -5,4 +5,4 @@ file(GLOB segwave_coupling_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(segwave_coupling ${segwave_coupling_sources})
 add_library(segwave::coupling ALIAS segwave_coupling)
 target_include_directories(segwave_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(segwave_coupling PUBLIC segwave::grid PRIVATE segwave_options)
+target_link_libraries(segwave_coupling PUBLIC segwave::grid segwave::flow PRIVATE segwave_options)

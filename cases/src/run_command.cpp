@@ -1,6 +1,8 @@
 // segwave run: steady potential flow past a body on an O-grid (docs/flow.md).
 #include "run_command.hpp"
 
+#include "free_surface_case.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -32,6 +34,7 @@ struct RunOptions {
   std::string input;
   std::string out;
   bool no_vtk = false;
+  std::string resume;  ///< free-surface cases: checkpoint to continue from
 };
 
 struct FlowCase {
@@ -323,11 +326,18 @@ Subcommand add_run_command(CLI::App& parent) {
       "wake cut and Kutta condition (keywords in docs/flow.md).\n"
       "  segwave run cases/naca0012_steady/input.toml --out dir\n"
       "Writes summary.json (lift_coefficient, drag_coefficient, circulation, unknowns, solve_seconds, ...),\n"
-      "surface.csv (x, y, s, cp, vt on the body) and flow.vtm (phi, cp, velocity).");
+      "surface.csv (x, y, s, cp, vt on the body) and flow.vtm (phi, cp, velocity).\n"
+      "A case with a [free_surface] table is time-dependent: see docs/free_surface.md.");
   sub->add_option("case", opt->input, "TOML case file")->required()->check(CLI::ExistingFile);
   sub->add_option("--out", opt->out, "output directory")->required();
   sub->add_flag("--no-vtk", opt->no_vtk, "skip the VTK field output");
-  return {sub, [opt](std::ostream& out, std::ostream& err) { return run_flow(*opt, out, err); }};
+  sub->add_option("--resume", opt->resume, "free-surface cases: continue from this checkpoint.txt");
+  return {sub, [opt](std::ostream& out, std::ostream& err) {
+            // Cases with a [free_surface] table are time-dependent (docs/free_surface.md).
+            if (is_free_surface_case(opt->input))
+              return run_free_surface_case(read_free_surface_case(opt->input), opt->out, opt->resume, out, err);
+            return run_flow(*opt, out, err);
+          }};
 }
 
 }  // namespace segwave::app

@@ -1,6 +1,7 @@
 #include "segwave/coupling/flow_surface.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "segwave/flow/derived.hpp"
 #include "segwave/grid/error.hpp"
@@ -53,10 +54,26 @@ SurfaceFlow FlowSurfaceSolver::solve(const FreeSurfaceState& state, double U) {
     return is_body_edge_[k] ? -U * e.nx : 0.0;
   };
   phi_ = laplace_->solve(data);
-  const flow::PointField grad = flow::point_gradient(*laplace_, xy, phi_, {});
+  // W from the variationally consistent flux at the surface points: d(phi)/dn = R_i / m_i
+  // (m_i the lumped arc length), then phi_y from d(phi)/dn and the surface derivative:
+  // phi_y = (phi_n sqrt(1 + eta_x^2) + phi_s,x eta_x) / (1 + eta_x^2). A discrete
+  // Dirichlet-to-Neumann map that is symmetric keeps the wave energy (docs/free_surface.md).
+  const std::vector<double> flux = laplace_->reaction(phi_);
+  const std::size_t n = ids.size();
+  std::vector<double> m(n, 0.0);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double len = std::hypot(xy.x[ids[k + 1]] - xy.x[ids[k]], xy.y[ids[k + 1]] - xy.y[ids[k]]);
+    m[k] += 0.5 * len;
+    m[k + 1] += 0.5 * len;
+  }
+  const std::vector<double> ex = derivative(state.x, state.eta), px = derivative(state.x, state.phi_s);
   SurfaceFlow out;
-  out.w.resize(ids.size());
-  for (std::size_t k = 0; k < ids.size(); ++k) out.w[k] = grad.y[ids[k]];
+  out.w.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double q = 1.0 + ex[k] * ex[k];
+    const double phi_n = flux[ids[k]] / m[k];
+    out.w[k] = (phi_n * std::sqrt(q) + px[k] * ex[k]) / q;
+  }
   timing_.solve_seconds += seconds_since(t0);
   ++timing_.stages;
   return out;

@@ -93,6 +93,14 @@ class LaplaceSolver {
   std::vector<std::vector<double>> solve(const std::vector<LaplaceData>& data) const;
   std::vector<double> solve(const LaplaceData& data) const { return solve(std::vector<LaplaceData>{data})[0]; }
 
+  /// The assembled operator applied to phi, at every global point, on the geometry of the
+  /// last assembly: R_i = sum over elements of (K_e phi_e)_i. For a discrete solution with
+  /// no source, R_i at a Dirichlet point is the variationally consistent outward flux
+  /// int N_i d(phi)/dn ds (zero at interior points up to round-off). Dividing by the
+  /// lumped boundary length gives d(phi)/dn; this discrete Dirichlet-to-Neumann map is
+  /// symmetric, which is what conserves the wave energy. Cuts are not supported (throws).
+  std::vector<double> reaction(const std::vector<double>& phi) const;
+
   const grid::Linking& linking() const { return *linking_; }
   int n_unknowns() const { return n_unknowns_; }
   /// Number of nonzeros of the stored (lower) triangle of the matrix.

@@ -1,0 +1,315 @@
+#include "free_surface_case.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "grid_input.hpp"
+#include "segwave/grid/error.hpp"
+#include "segwave/grid/plot3d.hpp"
+#include "segwave/postprocess/plot.hpp"
+#include "segwave/postprocess/vtk.hpp"
+#include "segwave/postprocess/wave_metrics.hpp"
+
+namespace segwave::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string where(const fs::path& file, const toml::node* n) {
+  std::string s = file.string();
+  if (n && n->source().begin.line > 0) s += ":" + std::to_string(n->source().begin.line);
+  return s;
+}
+
+std::optional<grid::Side> side_named(const std::string& name) {
+  for (grid::Side s : grid::all_sides) {
+    std::string n(grid::side_name(s));
+    for (char& ch : n) ch = static_cast<char>(std::tolower(ch));
+    if (n == name) return s;
+  }
+  return std::nullopt;
+}
+
+// [[segment, "side"], ...]
+std::vector<coupling::SurfaceSide> sides_from(const toml::node* node, const std::string& key, const fs::path& file,
+                                              std::vector<std::string>& problems) {
+  std::vector<coupling::SurfaceSide> out;
+  if (!node) return out;
+  const toml::array* a = node->as_array();
+  if (!a) {
+    problems.push_back(where(file, node) + ": " + key + " must be a list of [segment, \"side\"] pairs");
+    return out;
+  }
+  for (const toml::node& e : *a) {
+    const toml::array* p = e.as_array();
+    std::optional<int64_t> seg = p && p->size() == 2 ? (*p)[0].value<int64_t>() : std::nullopt;
+    std::optional<std::string> side = p && p->size() == 2 ? (*p)[1].value<std::string>() : std::nullopt;
+    std::optional<grid::Side> sd = side ? side_named(*side) : std::nullopt;
+    if (!seg || !sd) {
+      problems.push_back(where(file, &e) + ": " + key + ": each entry is [segment, \"east\"|\"north\"|\"west\"|\"south\"]");
+      continue;
+    }
+    out.push_back({static_cast<int>(*seg), *sd});
+  }
+  return out;
+}
+
+void write_csv_header(std::ofstream& f, const char* header) {
+  f << header << '\n' << std::setprecision(12);
+}
+
+std::vector<postprocess::StructuredBlock> field_blocks(const coupling::FlowSurfaceSolver& solver) {
+  const auto& L = solver.grid().linking();
+  const auto blocks = grid::grid_blocks(L, solver.grid().coordinates());
+  std::vector<postprocess::StructuredBlock> out;
+  for (int s = 0; s < L.n_segments(); ++s) {
+    postprocess::StructuredBlock b;
+    b.name = "segment " + std::to_string(s + 1);
+    b.ni = blocks[s].ni;
+    b.nj = blocks[s].nj;
+    b.x = blocks[s].x;
+    b.y = blocks[s].y;
+    std::vector<double> phi(b.x.size(), 0.0);
+    const auto pts = L.segment_points(s);
+    for (std::size_t k = 0; k < phi.size(); ++k)
+      if (pts[k] >= 0 && !solver.potential().empty()) phi[k] = solver.potential()[pts[k]];
+    b.point_scalars["phi"] = std::move(phi);
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool is_free_surface_case(const fs::path& file) {
+  if (file.extension() != ".toml") return false;
+  try {
+    const toml::table t = toml::parse_file(file.string());
+    return t.contains("free_surface");
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
+FreeSurfaceCase read_free_surface_case(const fs::path& file) {
+  toml::table t;
+  try {
+    t = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(file.string(), {file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
+                                     std::string(e.description())});
+  }
+  std::vector<std::string> problems;
+  FreeSurfaceCase c;
+  c.file = file;
+  const toml::table* fsurf = t["free_surface"].as_table();
+  const toml::table* gt = t["grid"].as_table();
+  if (!gt) problems.push_back(file.string() + ": missing [grid] table (input, surface, body)");
+  if (!fsurf) problems.push_back(file.string() + ": missing [free_surface] table");
+  if (gt) {
+    const auto input = (*gt)["input"].value<std::string>();
+    if (!input) {
+      problems.push_back(where(file, gt) + ": [grid] needs input = \"<deck or grid .toml>\"");
+    } else {
+      try {
+        c.spec = read_grid_input(file.parent_path() / *input);
+      } catch (const InputError& e) {
+        for (const auto& p : e.problems()) problems.push_back(p);
+      } catch (const Error& e) {
+        problems.push_back(where(file, gt) + ": " + e.what());
+      }
+    }
+    c.flow.surface = sides_from(gt->get("surface"), "surface", file, problems);
+    c.flow.body = sides_from(gt->get("body"), "body", file, problems);
+    if (c.flow.surface.empty()) problems.push_back(where(file, gt) + ": [grid] surface lists no sides");
+    c.flow.generation.tolerance = (*gt)["tolerance"].value_or(1e-9);
+    c.flow.generation.max_iterations = static_cast<int>((*gt)["max_iterations"].value_or(int64_t{100}));
+  }
+  if (fsurf) {
+    c.parameters.gravity = (*fsurf)["gravity"].value_or(9.81);
+    c.speed = (*fsurf)["speed"].value_or(0.0);
+    c.ramp = (*fsurf)["ramp"].value_or(0.0);
+    c.amplitude = (*fsurf)["amplitude"].value_or(0.0);
+    c.wavenumber = (*fsurf)["wavenumber"].value_or(0.0);
+    c.end_time = (*fsurf)["end_time"].value_or(1.0);
+    c.dt = (*fsurf)["dt"].value_or(0.0);
+    c.courant = (*fsurf)["courant"].value_or(0.5);
+    c.output_every = static_cast<int>((*fsurf)["output_every"].value_or(int64_t{10}));
+    c.checkpoint_every = static_cast<int>((*fsurf)["checkpoint_every"].value_or(int64_t{100}));
+    c.parameters.filter_every = static_cast<int>((*fsurf)["filter_every"].value_or(int64_t{0}));
+    c.parameters.max_slope = (*fsurf)["max_slope"].value_or(0.6);
+    if (!(c.parameters.gravity > 0)) problems.push_back(where(file, fsurf) + ": gravity must be positive");
+    if (!(c.end_time > 0)) problems.push_back(where(file, fsurf) + ": end_time must be positive");
+    if (c.dt < 0) problems.push_back(where(file, fsurf) + ": dt = " + std::to_string(c.dt) + " must be >= 0");
+    if (c.output_every < 1 || c.checkpoint_every < 1)
+      problems.push_back(where(file, fsurf) + ": output_every and checkpoint_every must be >= 1");
+    if (const toml::array* beaches = t["beach"].as_array())
+      for (const toml::node& n : *beaches) {
+        const toml::table* b = n.as_table();
+        const auto s = b ? (*b)["start"].value<double>() : std::nullopt;
+        const auto e = b ? (*b)["end"].value<double>() : std::nullopt;
+        const auto k = b ? (*b)["strength"].value<double>() : std::nullopt;
+        if (!s || !e || !k || *s == *e || *k < 0) {
+          problems.push_back(where(file, &n) + ": [[beach]] needs start != end and strength >= 0 (1/s)");
+          continue;
+        }
+        c.parameters.beaches.push_back({*s, *e, *k});
+      }
+    if (const toml::table* ref = t["reference"].as_table()) {
+      const std::string kind = (*ref)["kind"].value_or(std::string());
+      const auto depth = (*ref)["depth"].value<double>();
+      if (kind == "standing_wave" && depth && c.wavenumber > 0) {
+        const double k = c.wavenumber;
+        c.linear_period = 2 * std::numbers::pi / std::sqrt(c.parameters.gravity * k * std::tanh(k * *depth));
+      } else {
+        problems.push_back(where(file, ref) + ": [reference] kind = \"standing_wave\" needs depth and a wavenumber");
+      }
+    }
+  }
+  if (!problems.empty()) throw InputError(file.string(), std::move(problems));
+  c.parameters.speed = coupling::speed_history(c.speed, c.ramp);
+  return c;
+}
+
+int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const std::string& resume,
+                          std::ostream& out, std::ostream& err) {
+  using clock = std::chrono::steady_clock;
+  const auto t_start = clock::now();
+  coupling::FlowSurfaceSolver solver(c.spec, c.flow);  // throws on bad topology before any output
+  coupling::FreeSurfaceState s;
+  if (!resume.empty()) {
+    s = coupling::read_checkpoint(resume);
+    SEGWAVE_REQUIRE(s.x == solver.stations(), resume << ": the checkpoint's stations differ from this case's grid");
+    out << "resumed from " << resume << " at t = " << s.time << " s, step " << s.step << "\n";
+  } else {
+    s.x = solver.stations();
+    for (double x : s.x) {
+      s.eta.push_back(c.amplitude * std::cos(c.wavenumber * x));
+      s.phi_s.push_back(0.0);
+    }
+  }
+  const double dt = c.dt > 0 ? c.dt : coupling::stable_time_step(s.x, c.parameters.gravity, c.speed, c.courant);
+  const long n_steps = static_cast<long>(std::ceil((c.end_time - 1e-12) / dt));
+  out << "stations " << s.x.size() << ", grid points " << solver.grid().linking().n_points() << ", dt " << dt
+      << " s, " << n_steps << " steps to t = " << c.end_time << " s\n";
+
+  fs::create_directories(dir);
+  const bool append = !resume.empty();
+  std::ofstream surf(dir / "free_surface.csv", append ? std::ios::app : std::ios::trunc);
+  std::ofstream hist(dir / "history.csv", append ? std::ios::app : std::ios::trunc);
+  if (!append) {
+    write_csv_header(surf, "time,x,eta,phi_s");
+    write_csv_header(hist, "time,step,U,wave_height,energy,probe_eta");
+  }
+  surf << std::setprecision(12);
+  hist << std::setprecision(12);
+  std::vector<postprocess::PvdEntry> pvd;
+  auto output = [&](const coupling::FreeSurfaceState& st) {
+    for (std::size_t j = 0; j < st.x.size(); ++j)
+      surf << st.time << ',' << st.x[j] << ',' << st.eta[j] << ',' << st.phi_s[j] << '\n';
+    const std::string stem = "grid_" + std::to_string(st.step);
+    postprocess::write_vtm(dir / "fields", stem, field_blocks(solver));
+    pvd.push_back({st.time, "fields/" + stem + ".vtm"});
+  };
+  coupling::FreeSurfaceIntegrator rk(solver, c.parameters);
+  std::vector<double> probe_t, probe_eta, energy;
+  auto history = [&](const coupling::FreeSurfaceState& st, const coupling::SurfaceFlow& f) {
+    const auto [lo, hi] = std::minmax_element(st.eta.begin(), st.eta.end());
+    energy.push_back(coupling::wave_energy(st, f.w, c.parameters.gravity));
+    hist << st.time << ',' << st.step << ',' << c.parameters.speed(st.time) << ',' << (*hi - *lo) << ','
+         << energy.back() << ',' << st.eta.front() << '\n';
+    probe_t.push_back(st.time);
+    probe_eta.push_back(st.eta.front());
+  };
+  if (!append) output(s);
+  std::string failure;
+  auto last_progress = clock::now();
+  const long first = s.step;
+  while (s.step < n_steps) {
+    try {
+      // The step's first stage solves at the state before the step: its history line.
+      const coupling::FreeSurfaceState before = s;
+      const coupling::SurfaceFlow f = rk.step(s, dt);
+      history(before, f);
+    } catch (const NumericalError& e) {
+      failure = e.what();
+      break;
+    }
+    if (s.step % c.output_every == 0 || s.step == n_steps) output(s);
+    if (s.step % c.checkpoint_every == 0) coupling::write_checkpoint(dir / "checkpoint.txt", s);
+    const auto now = clock::now();
+    if (std::chrono::duration<double>(now - last_progress).count() > 1.0 || s.step == n_steps) {
+      const double el = std::chrono::duration<double>(now - t_start).count();
+      const double rate = static_cast<double>(s.step - first) / std::max(el, 1e-9);
+      const auto [lo, hi] = std::minmax_element(s.eta.begin(), s.eta.end());
+      err << "\rt = " << std::fixed << std::setprecision(3) << s.time << " s  step " << s.step << "/" << n_steps
+          << "  wave height " << std::setprecision(5) << (*hi - *lo) << " m  " << std::setprecision(1) << rate
+          << " steps/s  left " << static_cast<double>(n_steps - s.step) / std::max(rate, 1e-9) << " s   "
+          << std::defaultfloat << std::flush;
+      last_progress = now;
+    }
+  }
+  err << "\n";
+  if (failure.empty()) history(s, solver.solve(s, c.parameters.speed(s.time)));
+  coupling::write_checkpoint(dir / "checkpoint.txt", s);
+  postprocess::write_pvd(dir / "grid.pvd", pvd);
+  const double runtime = std::chrono::duration<double>(clock::now() - t_start).count();
+
+  nlohmann::json j;
+  j["case"] = c.file.string();
+  j["status"] = failure.empty() ? "completed" : "stopped";
+  if (!failure.empty()) j["failure"] = failure;
+  j["time"] = s.time;
+  j["steps"] = s.step;
+  j["dt"] = dt;
+  j["stations"] = s.x.size();
+  j["grid_points"] = solver.grid().linking().n_points();
+  j["runtime_seconds"] = runtime;
+  const auto& tm = solver.timing();
+  j["timing"] = {{"stages", tm.stages},
+                 {"grid_iterations", tm.grid_iterations},
+                 {"regenerate_seconds", tm.regenerate_seconds},
+                 {"assemble_factorise_seconds", tm.assemble_seconds},
+                 {"solve_seconds", tm.solve_seconds}};
+  if (energy.size() >= 2 && energy.front() > 0) {
+    double dev = 0.0;
+    for (double e : energy) dev = std::max(dev, std::abs(e / energy.front() - 1.0));
+    j["energy_relative_change"] = energy.back() / energy.front() - 1.0;
+    j["energy_max_relative_deviation"] = dev;
+  }
+  // Period of the probe (first station) from its downward zero crossings.
+  std::vector<double> crossings;
+  for (std::size_t k = 1; k < probe_t.size(); ++k)
+    if (probe_eta[k - 1] > 0 && probe_eta[k] <= 0)
+      crossings.push_back(probe_t[k - 1] + (probe_t[k] - probe_t[k - 1]) * probe_eta[k - 1] /
+                                               (probe_eta[k - 1] - probe_eta[k]));
+  if (crossings.size() >= 2) {
+    const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    j["probe_period"] = period;
+    if (c.linear_period > 0) {
+      j["linear_period"] = c.linear_period;
+      j["period_relative_error"] = period / c.linear_period - 1.0;
+    }
+  }
+  std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
+  const auto plot = postprocess::run_plot_script(
+      "plot_free_surface.py", {(dir / "free_surface.csv").string(), (dir / "free_surface.png").string()});
+  out << plot.message << "\n";
+  out << "wrote " << (dir / "summary.json").string() << ", free_surface.csv, history.csv, grid.pvd, checkpoint.txt\n";
+  if (!failure.empty()) {
+    err << "segwave run: stopped: " << failure << "\nthe last good state is in " << (dir / "checkpoint.txt").string()
+        << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace segwave::app

@@ -1,0 +1,48 @@
+#pragma once
+/// Time-dependent free-surface cases (TOML): the case file, its reader and the runner
+/// behind `segwave run` for cases with a [free_surface] table. Keywords are documented in
+/// docs/free_surface.md and in every case file.
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+#include "segwave/coupling/flow_surface.hpp"
+#include "segwave/coupling/free_surface.hpp"
+#include "segwave/grid/spec.hpp"
+
+namespace segwave::app {
+
+struct FreeSurfaceCase {
+  std::filesystem::path file;
+  grid::GridSpec spec;
+  coupling::FlowSurfaceOptions flow;
+  coupling::FreeSurfaceParameters parameters;
+  double speed = 0.0;  ///< U0 (m/s)
+  double ramp = 0.0;   ///< s, 0: impulsive start
+  // initial surface: eta = amplitude cos(wavenumber x), phi_s = 0
+  double amplitude = 0.0;
+  double wavenumber = 0.0;
+  double end_time = 1.0;
+  double dt = 0.0;  ///< 0: stable_time_step(courant)
+  double courant = 0.5;
+  int output_every = 10;
+  int checkpoint_every = 100;
+  /// Expected period of a standing wave (s), from the linear dispersion relation for
+  /// [reference] kind = "standing_wave" (computed, not given); 0 otherwise.
+  double linear_period = 0.0;
+};
+
+/// Reads a free-surface case; the grid input (deck or TOML grid case) is relative to the
+/// case file. Throws InputError listing every problem with file and line.
+FreeSurfaceCase read_free_surface_case(const std::filesystem::path& file);
+
+/// True if the TOML file has a [free_surface] table.
+bool is_free_surface_case(const std::filesystem::path& file);
+
+/// Runs a case into out_dir (see docs/free_surface.md for the outputs). resume: a
+/// checkpoint to continue from ("" for none). Returns the exit status: 0 done, 1 stopped
+/// by a numerical failure (the last good state is written as checkpoint.txt).
+int run_free_surface_case(const FreeSurfaceCase& c, const std::filesystem::path& out_dir,
+                          const std::string& resume, std::ostream& out, std::ostream& err);
+
+}  // namespace segwave::app

@@ -1,0 +1,95 @@
+// `segwave run` on time-dependent free-surface cases: the standing-wave tank (issue 6,
+// case 4) in cut-down form, resuming from a checkpoint, and bad case files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "segwave/coupling/free_surface.hpp"
+
+using namespace segwave;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path case_dir = fs::path(SEGWAVE_SOURCE_DIR) / "cases" / "standing_wave_tank";
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / ("fs_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// The committed case with end_time replaced and the grid input made absolute.
+fs::path tank_case(const fs::path& dir, double end_time) {
+  std::ifstream in(case_dir / "standing_wave_tank.toml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  text = std::regex_replace(text, std::regex("end_time = [0-9.]+"), "end_time = " + std::to_string(end_time));
+  text = std::regex_replace(text, std::regex("input = \"tank_grid.toml\""),
+                            "input = \"" + (case_dir / "tank_grid.toml").string() + "\"");
+  const fs::path file = dir / ("tank_" + std::to_string(end_time) + ".toml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+nlohmann::json summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(StandingWaveTankCase, CutDownRunMatchesLinearDispersionAndKeepsEnergy) {
+  const fs::path dir = fresh("tank");
+  std::ostringstream out, err;
+  ASSERT_EQ(app::run_segwave({"run", tank_case(dir, 4.0).string(), "--out", (dir / "run").string()}, out, err), 0)
+      << err.str();
+  const auto j = summary(dir / "run");
+  EXPECT_EQ(j["status"], "completed");
+  // The full 20 s case gives 9.0e-4 and 6.1e-5 (README); 3.4 periods must not be worse
+  // than these bounds.
+  EXPECT_LT(std::abs(j["period_relative_error"].get<double>()), 1.5e-3);
+  EXPECT_LT(j["energy_max_relative_deviation"].get<double>(), 1e-4);
+  for (const char* f : {"free_surface.csv", "history.csv", "grid.pvd", "checkpoint.txt"})
+    EXPECT_TRUE(fs::exists(dir / "run" / f)) << f;
+}
+
+TEST(StandingWaveTankCase, ResumedRunEqualsTheUninterruptedRun) {
+  const fs::path dir = fresh("resume");
+  std::ostringstream out, err;
+  ASSERT_EQ(app::run_segwave({"run", tank_case(dir, 2.26).string(), "--out", (dir / "full").string()}, out, err), 0);
+  ASSERT_EQ(app::run_segwave({"run", tank_case(dir, 1.13).string(), "--out", (dir / "half").string()}, out, err), 0);
+  ASSERT_EQ(app::run_segwave({"run", tank_case(dir, 2.26).string(), "--out", (dir / "resumed").string(), "--resume",
+                              (dir / "half" / "checkpoint.txt").string()},
+                             out, err),
+            0)
+      << err.str();
+  const auto a = coupling::read_checkpoint(dir / "full" / "checkpoint.txt");
+  const auto b = coupling::read_checkpoint(dir / "resumed" / "checkpoint.txt");
+  EXPECT_EQ(a.step, b.step);
+  double d = 0;
+  for (std::size_t k = 0; k < a.eta.size(); ++k) d = std::max(d, std::abs(a.eta[k] - b.eta[k]));
+  // Only the grid's warm start differs (it is regenerated to 1e-11 m at every stage).
+  EXPECT_LT(d, 1e-10);
+}
+
+TEST(StandingWaveTankCase, BadCaseFileIsRejectedBeforeAnyOutput) {
+  const fs::path dir = fresh("bad");
+  std::ofstream(dir / "bad.toml") << "[grid]\ninput = \"nowhere.toml\"\nsurface = [[1, \"up\"]]\n"
+                                     "[free_surface]\nend_time = -1\n";
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_segwave({"run", (dir / "bad.toml").string(), "--out", (dir / "out").string()}, out, err), 1);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const std::string e = err.str();
+  EXPECT_NE(e.find("nowhere.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.toml:3: surface: each entry is [segment"), std::string::npos) << e;
+  EXPECT_NE(e.find("end_time must be positive"), std::string::npos) << e;
+}

@@ -166,11 +166,19 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
     if (const toml::table* ref = t["reference"].as_table()) {
       const std::string kind = (*ref)["kind"].value_or(std::string());
       const auto depth = (*ref)["depth"].value<double>();
-      if (kind == "standing_wave" && depth && c.wavenumber > 0) {
+      const toml::array* win = (*ref)["window"].as_array();
+      const auto radius = (*ref)["radius"].value<double>();
+      if (kind == "cylinder" && depth && radius && win && win->size() == 2 && c.speed > 0) {
+        const double k0 = c.parameters.gravity / (c.speed * c.speed);
+        c.linear_amplitude = 4 * std::numbers::pi * k0 * *radius * *radius * std::exp(-k0 * *depth);
+        c.window_begin = (*win)[0].value_or(0.0);
+        c.window_end = (*win)[1].value_or(0.0);
+      } else if (kind == "standing_wave" && depth && c.wavenumber > 0) {
         const double k = c.wavenumber;
         c.linear_period = 2 * std::numbers::pi / std::sqrt(c.parameters.gravity * k * std::tanh(k * *depth));
       } else {
-        problems.push_back(where(file, ref) + ": [reference] kind = \"standing_wave\" needs depth and a wavenumber");
+        problems.push_back(where(file, ref) + ": [reference] needs kind = \"standing_wave\" (depth, and a wavenumber) or "
+                                              "\"cylinder\" (radius, depth, window = [x0, x1], and a speed)");
       }
     }
   }
@@ -261,6 +269,9 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
   if (failure.empty()) history(s, solver.solve(s, c.parameters.speed(s.time)));
   coupling::write_checkpoint(dir / "checkpoint.txt", s);
   postprocess::write_pvd(dir / "grid.pvd", pvd);
+  surf.close();  // complete before the plot script reads them
+  hist.close();
+  SEGWAVE_REQUIRE(surf.good() && hist.good(), "error writing " << (dir / "free_surface.csv").string() << " or history.csv");
   const double runtime = std::chrono::duration<double>(clock::now() - t_start).count();
 
   nlohmann::json j;
@@ -297,6 +308,28 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
     if (c.linear_period > 0) {
       j["linear_period"] = c.linear_period;
       j["period_relative_error"] = period / c.linear_period - 1.0;
+    }
+  }
+  if (c.linear_amplitude > 0) {
+    // Downstream amplitude: half the largest crest-to-following-trough height in the window.
+    double best = 0.0;
+    std::size_t k = 0;
+    while (k < s.x.size() && s.x[k] < c.window_begin) ++k;
+    for (std::size_t a = k; a < s.x.size() && s.x[a] <= c.window_end; ++a)
+      for (std::size_t b = a; b < s.x.size() && s.x[b] <= c.window_end && s.x[b] - s.x[a] < 0.6 * (2 * std::numbers::pi * c.speed * c.speed / c.parameters.gravity); ++b)
+        best = std::max(best, std::abs(s.eta[a] - s.eta[b]));
+    j["downstream_amplitude"] = 0.5 * best;
+    j["linear_amplitude"] = c.linear_amplitude;
+    j["amplitude_relative_difference"] = 0.5 * best / c.linear_amplitude - 1.0;
+    try {
+      std::vector<double> xs, es;
+      for (std::size_t a = 0; a < s.x.size(); ++a)
+        if (s.x[a] >= c.window_begin && s.x[a] <= c.window_end) xs.push_back(s.x[a]), es.push_back(s.eta[a]);
+      const auto m = postprocess::wave_metrics(xs, es);
+      j["wavelength"] = m.wavelength;
+      j["linear_wavelength"] = 2 * std::numbers::pi * c.speed * c.speed / c.parameters.gravity;
+    } catch (const Error&) {
+      // no wave train in the window: leave the wavelength out
     }
   }
   std::ofstream(dir / "summary.json") << j.dump(2) << "\n";

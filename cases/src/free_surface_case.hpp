@@ -30,6 +30,10 @@ struct FreeSurfaceCase {
   /// Expected period of a standing wave (s), from the linear dispersion relation for
   /// [reference] kind = "standing_wave" (computed, not given); 0 otherwise.
   double linear_period = 0.0;
+  /// [reference] kind = "cylinder": linear downstream amplitude 4 pi k0 a^2 exp(-k0 h),
+  /// k0 = g / U0^2, measured as half the largest trough-to-crest height in the window.
+  double linear_amplitude = 0.0;
+  double window_begin = 0.0, window_end = 0.0;
 };
 
 /// Reads a free-surface case; the grid input (deck or TOML grid case) is relative to the

@@ -77,6 +77,10 @@ void free_surface_rhs(const FreeSurfaceState& s, const std::vector<double>& w, d
     eta_t[j] = w[j] * q - (U + px[j]) * ex[j] - nu * s.eta[j];
     phi_t[j] = -U * px[j] - 0.5 * px[j] * px[j] - p.gravity * s.eta[j] + 0.5 * w[j] * w[j] * q - nu * s.phi_s[j];
   }
+  if (p.hold_ends_with_stream && U != 0.0) {
+    eta_t.front() = phi_t.front() = 0.0;
+    eta_t.back() = phi_t.back() = 0.0;
+  }
 }
 
 double wave_energy(const FreeSurfaceState& s, const std::vector<double>& w, double g) {

@@ -133,7 +133,10 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
     }
   }
 
-  // Anything left: average of known edge neighbours, repeated until all are known.
+  // Anything left: average of known edge neighbours, repeated until all are known; then
+  // Gauss-Seidel smoothing of those points (mean of all edge neighbours), because the
+  // front-by-front fill copies values along chains and can leave coincident points.
+  std::vector<int> filled;
   for (int pass = 0; pass < 10 * n; ++pass) {
     bool any_unknown = false, progress = false;
     for (int g = 0; g < n; ++g) {
@@ -158,6 +161,7 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
         xy.x[g] = sx / count;
         xy.y[g] = sy / count;
         known[g] = 1;
+        filled.push_back(g);
         progress = true;
       }
     }
@@ -168,6 +172,28 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
                                          << ") cannot be initialised (no fixed side reaches it)");
     }
   }
+  for (int sweep = 0; sweep < 200 && !filled.empty(); ++sweep)
+    for (int g : filled) {
+      double sx = 0, sy = 0;
+      int count = 0;
+      for (const LocalPoint& p : linking.copies(g)) {
+        const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+        for (int e = 0; e < 4; ++e) {
+          const int i = p.i + di[e], j = p.j + dj[e];
+          if (i < 0 || j < 0 || i >= linking.il(p.segment) || j >= linking.jl(p.segment)) continue;
+          const int q = linking.global(p.segment, i, j);
+          if (q >= 0 && q != g) {
+            sx += xy.x[q];
+            sy += xy.y[q];
+            ++count;
+          }
+        }
+      }
+      if (count > 0) {
+        xy.x[g] = sx / count;
+        xy.y[g] = sy / count;
+      }
+    }
   return xy;
 }
 

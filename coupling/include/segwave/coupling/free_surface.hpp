@@ -59,6 +59,10 @@ struct FreeSurfaceParameters {
   std::vector<DampingZone> beaches;
   int filter_every = 0;          ///< apply the 5-point smoothing filter every N steps (0: never)
   double max_slope = 1.0;        ///< |eta_x| above this stops the run (breaking / multi-valued)
+  /// With a stream (U != 0) the end stations keep their values (eta, phi_s stay as they
+  /// are, normally 0 behind the beaches): the inflow end needs a condition, and one-sided
+  /// advection there is unstable. Without a stream (a tank) the ends move freely.
+  bool hold_ends_with_stream = true;
 };
 
 /// U(t) for an impulsive start (U0 for t > 0) or a half-cosine ramp over `ramp` seconds.

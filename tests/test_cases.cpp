@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "case_harness.hpp"
 #include "commands.hpp"
 #include "segwave/grid/deck.hpp"
 #include "segwave/grid/linking.hpp"
@@ -24,49 +25,7 @@ namespace fs = std::filesystem;
 using segwave::grid::Plot3dBlock;
 using segwave::grid::Side;
 
-fs::path case_file(const std::string& rel) { return fs::path(SEGWAVE_SOURCE_DIR) / "cases" / rel; }
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("segwave_test_cases_" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-struct CaseRun {
-  int status = -1;
-  std::string out, err;
-  nlohmann::json quality;
-  std::vector<Plot3dBlock> blocks;
-};
-
-CaseRun run_grid(const std::vector<std::string>& args, const fs::path& out_dir) {
-  CaseRun r;
-  std::ostringstream out, err;
-  std::vector<std::string> a = args;
-  a.push_back("--out");
-  a.push_back(out_dir.string());
-  r.status = segwave::app::run_segwave(a, out, err);
-  r.out = out.str();
-  r.err = err.str();
-  if (r.status == 0) {
-    std::ifstream q(out_dir / "quality.json");
-    r.quality = nlohmann::json::parse(q);
-    r.blocks = segwave::grid::read_plot3d(out_dir / "grid.xyz");
-  }
-  return r;
-}
-
-/// Asserts the common figures of a case run: exit 0, converged, no folded cell, and the
-/// overall quality figures within a relative tolerance of the README values.
-void expect_case(const CaseRun& r, double min_jacobian, double max_skew_deg, double max_growth, double rel_tol) {
-  ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_TRUE(r.quality["converged"].get<bool>());
-  const auto& o = r.quality["overall"];
-  EXPECT_EQ(o["folded_cells"].get<int>(), 0);
-  EXPECT_NEAR(o["min_jacobian"].get<double>(), min_jacobian, rel_tol * min_jacobian);
-  EXPECT_NEAR(o["max_skew_deg"].get<double>(), max_skew_deg, rel_tol * max_skew_deg);
-  EXPECT_NEAR(o["max_growth_ratio"].get<double>(), max_growth, rel_tol * max_growth);
-}
+using namespace case_harness;
 
 /// Point k along a side of a block, in normal order.
 std::pair<double, double> side_point(const Plot3dBlock& b, Side side, int k) {

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "case_harness.hpp"
 #include "commands.hpp"
 #include "segwave/grid/deck.hpp"
 #include "segwave/grid/linking.hpp"
@@ -23,48 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using segwave::grid::Plot3dBlock;
 
-fs::path case_file(const std::string& rel) { return fs::path(SEGWAVE_SOURCE_DIR) / "cases" / rel; }
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("segwave_test_cases_more_" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-struct CaseRun {
-  int status = -1;
-  std::string out, err;
-  nlohmann::json quality;
-  std::vector<Plot3dBlock> blocks;
-};
-
-CaseRun run_grid(const std::vector<std::string>& args, const fs::path& out_dir) {
-  CaseRun r;
-  std::ostringstream out, err;
-  std::vector<std::string> a = args;
-  a.push_back("--out");
-  a.push_back(out_dir.string());
-  r.status = segwave::app::run_segwave(a, out, err);
-  r.out = out.str();
-  r.err = err.str();
-  if (r.status == 0) {
-    std::ifstream q(out_dir / "quality.json");
-    r.quality = nlohmann::json::parse(q);
-    r.blocks = segwave::grid::read_plot3d(out_dir / "grid.xyz");
-  }
-  return r;
-}
-
-/// Exit 0, converged, no folded cell, the overall figures within rel_tol of the README.
-void expect_case(const CaseRun& r, double min_jacobian, double max_skew_deg, double max_growth, double rel_tol) {
-  ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_TRUE(r.quality["converged"].get<bool>());
-  const auto& o = r.quality["overall"];
-  EXPECT_EQ(o["folded_cells"].get<int>(), 0);
-  EXPECT_NEAR(o["min_jacobian"].get<double>(), min_jacobian, rel_tol * min_jacobian);
-  EXPECT_NEAR(o["max_skew_deg"].get<double>(), max_skew_deg, rel_tol * max_skew_deg);
-  EXPECT_NEAR(o["max_growth_ratio"].get<double>(), max_growth, rel_tol * max_growth);
-}
+using namespace case_harness;
 
 double y_at(const Plot3dBlock& b, int i, int j) { return b.y[static_cast<std::size_t>(j * b.ni + i)]; }
 double x_at(const Plot3dBlock& b, int i, int j) { return b.x[static_cast<std::size_t>(j * b.ni + i)]; }
@@ -73,8 +33,8 @@ double x_at(const Plot3dBlock& b, int i, int j) { return b.x[static_cast<std::si
 
 TEST(SlottedFoil, ControlAttractsTheLinesIntoTheSlot) {
   const std::string deck = case_file("slotted_foil/slotted_foil.inp").string();
-  const CaseRun with = run_grid({"grid", deck}, fresh_dir("slotted_control"));
-  const CaseRun without = run_grid({"grid", deck, "--no-control"}, fresh_dir("slotted_no_control"));
+  const CaseRun with = run_grid({"grid", deck}, fresh_dir("more_slotted_control"));
+  const CaseRun without = run_grid({"grid", deck, "--no-control"}, fresh_dir("more_slotted_no_control"));
   // README: control: 34 iterations, min J 9.165e-6, max skew 79.46 deg, max growth 24.36;
   // no control: 29 iterations, min J 1.248e-5, max skew 88.85 deg, max growth 83.11 (+-1 %).
   expect_case(with, 9.165e-6, 79.46, 24.36, 0.01);
@@ -129,7 +89,7 @@ TEST(TriElement, MultibodyGridWithRoundTrailingEdges) {
   for (const auto& poly : linking.junction_polygons()) EXPECT_EQ(poly.size(), 5u);
   EXPECT_EQ(linking.ghosts().size(), 60u);
 
-  const CaseRun r = run_grid({"grid", deck.string()}, fresh_dir("tri_element"));
+  const CaseRun r = run_grid({"grid", deck.string()}, fresh_dir("more_tri_element"));
   // README: 1664 cells, 28 iterations, min J 3.293e-5 (lower flap LE), max skew 79.68 deg,
   // max growth 5.592 (+-1 %).
   expect_case(r, 3.293e-5, 79.68, 5.592, 0.01);

@@ -22,7 +22,11 @@ Usage: python3 make_deck.py [NF NJ ITE]   (defaults 41 21 12): NF points on the 
 (TE to TE, odd), NJ across, ITE + 1 along the wake.
 """
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from deck_tools import piecewise, write_deck  # noqa: E402
 
 NF, NJ, ITE = (int(v) for v in (sys.argv[1:4] if len(sys.argv) >= 4 else (41, 21, 12)))
 NI = NF + 2 * ITE             # I = ITE is the TE (lower), NI-1-ITE the TE (upper)
@@ -89,21 +93,7 @@ def main():
         4: (ITE + 1, 3, {1: ("F", [(1.0, D), (1.0, 0.0), (1.0, -D)], 4, 1), 2: ("M", 1, 4, 1, 2),
                          3: ("F", [(XOUT, ys[1]), (XOUT, 0.0), (XOUT, -ys[1])], 4, 3), 4: ("M", 3, -4, 1, 2)}),
     }
-    lines = ["1.0E-3 1.0E-6 2000 1.5 0"]  # card (1): E1 E2 MAX RF INT
-    for s in sorted(segs):
-        il, jl, sides = segs[s]
-        lines.append(f"{s} {il} {jl}")
-        for nsid in (1, 2, 3, 4):
-            c = sides[nsid]
-            if c[0] == "F":
-                n = jl if nsid in (1, 3) else il
-                assert len(c[1]) == n, (s, nsid, len(c[1]), n)
-                lines.append(f"{nsid} {1 if nsid in (2, 4) else 2} 0 0 {c[2]} {c[3]}")
-                lines += [f"{x:.10f} {y:.10f}" for x, y in c[1]]
-            else:
-                lines.append(f"{nsid} 0 {c[1]} {c[2]} {c[3]} {c[4]}")
-    with open("c_grid_foil.inp", "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_deck("c_grid_foil.inp", segs, fixed_ntyp=lambda nsid: 1 if nsid in (2, 4) else 2)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,11 @@ Usage: python3 make_deck.py [H M R A]   (defaults 9 17 7 7)
   surface, R across the ring, A across each outer column/row.
 """
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from deck_tools import piecewise, write_deck  # noqa: E402
 
 H, M, R, A = (int(v) for v in (sys.argv[1:5] if len(sys.argv) >= 5 else (9, 17, 7, 7)))
 P = Q = C = A
@@ -46,16 +50,6 @@ S_REAR = S_TOP + M - 2
 S_BOT = S_REAR + H - 2
 
 
-def piecewise(v0, v1, v2, v3, n0, n1, n2):
-    """Points of three overlapping sides (n0, n1, n2 points, 2-point overlaps) along one
-    outer edge: v0, v1, v2 are the first points of the three sides, v3 the last point."""
-    out = [v0 + (v1 - v0) * k / (n0 - 2) for k in range(n0 - 2)]
-    out += [v1 + (v2 - v1) * k / (n1 - 2) for k in range(n1 - 2)]
-    out += [v2 + (v3 - v2) * k / (n2 - 1) for k in range(n2)]
-    assert len(out) == n0 + n1 + n2 - 4
-    return out, (0, n0 - 2, n0 + n1 - 4)
-
-
 def main():
     xa = foil(S_TOP)[0]               # x range of the upper-surface segment
     xb = foil(S_TOP + M - 1)[0]
@@ -80,21 +74,7 @@ def main():
     segs[10] = (M, Q, {2: ("F", row(Y1, seg_top[1])), 1: ("M", 9, 3), 3: ("M", 11, 1), 4: ("M", 2, 2)})
     segs[11] = (A, Q, {2: ("F", row(Y1, seg_top[0])), 3: ("F", col(X0, seg_side[2])), 1: ("M", 10, 3), 4: ("M", 12, 2)})
     segs[12] = (A, H, {3: ("F", col(X0, seg_side[1])), 2: ("M", 11, 4), 4: ("M", 5, 2), 1: ("M", 1, 2)})
-    lines = ["1.0E-3 1.0E-6 2000 1.5 0"]  # card (1): E1 E2 MAX RF INT
-    for s in sorted(segs):
-        il, jl, sides = segs[s]
-        lines.append(f"{s} {il} {jl}")
-        for nsid in (1, 2, 3, 4):
-            card = sides[nsid]
-            if card[0] == "F":
-                n = jl if nsid in (1, 3) else il
-                assert len(card[1]) == n, (s, nsid, len(card[1]), n)
-                lines.append(f"{nsid} 1 0 0 0 0")
-                lines += [f"{x:.10f} {y:.10f}" for x, y in card[1]]
-            else:
-                lines.append(f"{nsid} 0 {card[1]} {card[2]} 0 0")
-    with open("foil_in_rectangle.inp", "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_deck("foil_in_rectangle.inp", segs)
 
 
 if __name__ == "__main__":

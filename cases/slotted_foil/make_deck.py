@@ -17,7 +17,11 @@ the wake, the cut segment and the spacing control are those of Example 1
 Usage: python3 make_deck.py [NJ ITE]   (defaults 21 12)
 """
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from deck_tools import piecewise, write_deck  # noqa: E402
 
 NJ, ITE = (int(v) for v in (sys.argv[1:3] if len(sys.argv) >= 3 else (21, 12)))
 XS0, XS1 = 0.55, 0.70          # the slot: front and rear lips on the upper surface
@@ -126,21 +130,7 @@ def main():
         4: (ITE + 1, 3, {1: ("F", [(1.0, D), (1.0, 0.0), (1.0, -D)], 4, 1), 2: ("M", 1, 4, 1, 2),
                          3: ("F", [(XOUT, ys[1]), (XOUT, 0.0), (XOUT, -ys[1])], 4, 3), 4: ("M", 3, -4, 1, 2)}),
     }
-    lines = ["1.0E-3 1.0E-6 2000 1.5 0"]  # card (1): E1 E2 MAX RF INT
-    for s in sorted(segs):
-        il, jl, sides = segs[s]
-        lines.append(f"{s} {il} {jl}")
-        for nsid in (1, 2, 3, 4):
-            c = sides[nsid]
-            if c[0] == "F":
-                n = jl if nsid in (1, 3) else il
-                assert len(c[1]) == n, (s, nsid, len(c[1]), n)
-                lines.append(f"{nsid} {1 if nsid in (2, 4) else 2} 0 0 {c[2]} {c[3]}")
-                lines += [f"{x:.10f} {y:.10f}" for x, y in c[1]]
-            else:
-                lines.append(f"{nsid} 0 {c[1]} {c[2]} {c[3]} {c[4]}")
-    with open("slotted_foil.inp", "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_deck("slotted_foil.inp", segs, fixed_ntyp=lambda nsid: 1 if nsid in (2, 4) else 2)
 
 
 if __name__ == "__main__":

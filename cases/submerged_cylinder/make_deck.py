@@ -14,7 +14,11 @@ Usage: python3 make_deck.py OUT.inp [key=value ...]
   segments), r (points across the ring).
 """
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from deck_tools import piecewise, write_deck  # noqa: E402
 
 cfg = dict(a=0.05, depth=0.4, x0=-1.0, x1=4.0, y0=-1.2, dx=0.02, ymid=0.12, q=16, p=8, h=9, m=9, r=5)
 for arg in sys.argv[2:]:
@@ -36,13 +40,6 @@ S_FRONT = -(H - 1) // 2
 S_TOP = S_FRONT + H - 2
 S_REAR = S_TOP + M - 2
 S_BOT = S_REAR + H - 2
-
-
-def piecewise(v0, v1, v2, v3, n0, n1, n2):
-    out = [v0 + (v1 - v0) * k / (n0 - 2) for k in range(n0 - 2)]
-    out += [v1 + (v2 - v1) * k / (n1 - 2) for k in range(n1 - 2)]
-    out += [v2 + (v3 - v2) * k / (n2 - 1) for k in range(n2)]
-    return out, (0, n0 - 2, n0 + n1 - 4)
 
 
 def main():
@@ -70,21 +67,7 @@ def main():
     segs[10] = (M, Q, {2: ("F", row(Y1, st_[1])), 1: ("M", 9, 3), 3: ("M", 11, 1), 4: ("M", 2, 2)})
     segs[11] = (A, Q, {2: ("F", row(Y1, st_[0])), 3: ("F", col(X0, sd_[2])), 1: ("M", 10, 3), 4: ("M", 12, 2)})
     segs[12] = (A, H, {3: ("F", col(X0, sd_[1])), 2: ("M", 11, 4), 4: ("M", 5, 2), 1: ("M", 1, 2)})
-    lines = ["1.0E-3 1.0E-6 2000 1.5 0"]
-    for s in sorted(segs):
-        il, jl, sides = segs[s]
-        lines.append(f"{s} {il} {jl}")
-        for nsid in (1, 2, 3, 4):
-            card = sides[nsid]
-            if card[0] == "F":
-                n = jl if nsid in (1, 3) else il
-                assert len(card[1]) == n, (s, nsid, len(card[1]), n)
-                lines.append(f"{nsid} 1 0 0 0 0")
-                lines += [f"{x:.10f} {y:.10f}" for x, y in card[1]]
-            else:
-                lines.append(f"{nsid} 0 {card[1]} {card[2]} 0 0")
-    with open(sys.argv[1], "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_deck(sys.argv[1], segs)
 
 
 if __name__ == "__main__":

@@ -34,7 +34,11 @@ Usage: python3 make_deck.py [H MMAIN MFLAP R A G]   (defaults 9 21 13 6 7 5)
   G along the gap column between the main element and the flaps.
 """
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from deck_tools import piecewise, write_deck  # noqa: E402
 
 H, MMAIN, MFLAP, R, A, G = (int(v) for v in (sys.argv[1:7] if len(sys.argv) >= 7 else (9, 21, 13, 6, 7, 5)))
 X0, X1, Y0, Y1 = -1.5, 3.0, -1.5, 1.5
@@ -228,21 +232,7 @@ def main():
         else:
             sides[2] = ("M", seg_no[(c, r + 1)], 4)
         segs[s] = (il, jl, sides)
-    lines = ["1.0E-3 1.0E-6 2000 1.5 0"]  # card (1): E1 E2 MAX RF INT
-    for s in sorted(segs):
-        il, jl, sides = segs[s]
-        lines.append(f"{s} {il} {jl}")
-        for nsid in (1, 2, 3, 4):
-            card = sides[nsid]
-            if card[0] == "F":
-                npt = jl if nsid in (1, 3) else il
-                assert len(card[1]) == npt, (s, nsid, len(card[1]), npt)
-                lines.append(f"{nsid} 1 0 0 0 0")
-                lines += [f"{x:.10f} {y:.10f}" for x, y in card[1]]
-            else:
-                lines.append(f"{nsid} 0 {card[1]} {card[2]} 0 0")
-    with open("tri_element.inp", "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_deck("tri_element.inp", segs)
     with open("tri_element_layout.txt", "w") as f:
         f.write(sketch_layout(segs, seg_no, ring_no, holes) + "\n")
     print(f"tri_element.inp: {len(segs)} segments")

@@ -42,9 +42,15 @@ MovingGrid::MovingGrid(grid::GridSpec spec, const std::vector<SurfaceSide>& surf
         << " (the free surface must be single-valued in x)";
       throw InputError(spec_.source, {m.str()});
     }
-  const auto r = generator_.generate(grid::control_functions(spec_, linking_, xy_), xy_, options_);
+  for (const grid::SegmentSpec& seg : spec_.segments)
+    for (const grid::SideSpec& sd : seg.sides) controlled_ = controlled_ || sd.kseg != 0;
+  control_ = grid::control_functions(spec_, linking_, xy_);
+  const auto r = generator_.generate(control_, xy_, options_);
   SEGWAVE_REQUIRE(r.converged, "free-surface grid: the initial grid did not converge in " << r.iterations
                                                                                         << " iterations");
+  const grid::GridQuality q = grid::grid_quality(spec_, linking_, xy_);
+  SEGWAVE_REQUIRE(!q.folded(), "free-surface grid: the initial grid folds at " << q.overall.worst_cell);
+  orientation_ = q.orientation;
 }
 
 grid::GenerationResult MovingGrid::regenerate(const std::vector<double>& eta) {
@@ -52,15 +58,17 @@ grid::GenerationResult MovingGrid::regenerate(const std::vector<double>& eta) {
                   "free surface: " << eta.size() << " elevations for " << ids_.size() << " stations");
   grid::Coordinates trial = xy_;
   for (std::size_t k = 0; k < ids_.size(); ++k) trial.y[ids_[k]] = eta[k];
-  const auto control = grid::control_functions(spec_, linking_, trial);
-  const grid::GenerationResult r = generator_.generate(control, trial, options_);
+  // The control follows the surface only if it is defined from moving sides.
+  if (controlled_) control_ = grid::control_functions(spec_, linking_, trial);
+  const grid::GenerationResult r = generator_.generate(control_, trial, options_);
   if (!r.converged)
     throw NumericalError("free-surface grid: regeneration did not converge in " + std::to_string(r.iterations) +
                          " iterations (last change " + std::to_string(r.history.back().max_change) + ")");
-  const grid::GridQuality q = grid::grid_quality(spec_, linking_, trial);
-  if (q.folded())
+  if (grid::has_folded_cell(linking_, trial, orientation_)) {
+    const grid::GridQuality q = grid::grid_quality(spec_, linking_, trial);
     throw NumericalError("free-surface grid folds: " + std::to_string(q.overall.n_folded) + " cells, the worst at " +
                          q.overall.worst_cell);
+  }
   xy_ = std::move(trial);
   return r;
 }

@@ -150,6 +150,17 @@ GridQuality grid_quality(const GridSpec& spec, const Linking& linking, const Coo
   return gq;
 }
 
+bool has_folded_cell(const Linking& linking, const Coordinates& xy, int orientation) {
+  for (const Cell& c : linking.cells()) {
+    for (int k = 0; k < 4; ++k) {
+      const int a = c.points[k], n = c.points[(k + 1) % 4], p = c.points[(k + 3) % 4];
+      const double jac = (xy.x[n] - xy.x[a]) * (xy.y[p] - xy.y[a]) - (xy.y[n] - xy.y[a]) * (xy.x[p] - xy.x[a]);
+      if (!(orientation * jac > 0)) return true;
+    }
+  }
+  return false;
+}
+
 std::string quality_summary(const QualityFigures& q) {
   std::ostringstream out;
   out.precision(4);

@@ -51,6 +51,9 @@ class MovingGrid {
   grid::Coordinates xy_;
   std::vector<int> ids_;
   std::vector<double> x_, y0_;
+  int orientation_ = 1;        ///< of the first grid; a regenerated grid must keep it
+  bool controlled_ = false;    ///< some side has KSEG != 0: recompute the control per call
+  grid::ControlSet control_;   ///< the control functions when they do not depend on the surface
 };
 
 }  // namespace segwave::coupling

@@ -36,6 +36,10 @@ struct GridQuality {
 
 GridQuality grid_quality(const GridSpec& spec, const Linking& linking, const Coordinates& xy);
 
+/// Fast fold test for every regeneration of a time step: true if some unique cell has a
+/// corner Jacobian of the sign opposite to `orientation` (or zero). No allocation.
+bool has_folded_cell(const Linking& linking, const Coordinates& xy, int orientation);
+
 /// "min J 1.2e-03 (segment 2, cell (3, 4)), min scaled J 0.71, max skew 12.3 deg, ..."
 std::string quality_summary(const QualityFigures& q);
 

@@ -130,7 +130,7 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
     c.flow.surface = sides_from(gt->get("surface"), "surface", file, problems);
     c.flow.body = sides_from(gt->get("body"), "body", file, problems);
     if (c.flow.surface.empty()) problems.push_back(where(file, gt) + ": [grid] surface lists no sides");
-    c.flow.generation.tolerance = (*gt)["tolerance"].value_or(1e-9);
+    c.flow.generation.tolerance = (*gt)["tolerance"].value_or(1e-7);
     c.flow.generation.max_iterations = static_cast<int>((*gt)["max_iterations"].value_or(int64_t{100}));
   }
   if (fsurf) {

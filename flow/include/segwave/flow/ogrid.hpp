@@ -33,7 +33,7 @@ struct OGrid {
 /// conformal map of an annulus) with the same geometric growth, radial points split in
 /// proportion to log(radius). Throws if the generator does not converge.
 OGrid make_o_grid(const std::vector<grid::Point>& body, grid::Point centre, double radius, int n_radial,
-                  bool generate = true, double generated_ratio = 4.0);
+                  bool generate = true, double generated_ratio = 2.5);
 
 /// Chord of a conformal (Joukowski / Karman-Trefftz) section: the largest distance from the
 /// trailing edge z(c) to a point of the section (dense sampling, golden-section refinement).

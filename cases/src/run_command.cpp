@@ -45,7 +45,7 @@ struct FlowCase {
   int points = 192;
   double far_radius = 50.0;  // chords
   int radial_points = 155;
-  double generated_ratio = 4.0;
+  double generated_ratio = 2.5;
   std::vector<std::array<flow::SideBc, 4>> sides{std::array<flow::SideBc, 4>{}};
   std::array<bool, 4> side_given{};
   bool has_cut = false;

@@ -246,7 +246,9 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   sc.vortex_centre = centre;
   sc.chord = chord;
   sc.sharp_trailing_edge = c.section != "circle";
-  flow::SteadySolver solver(og.linking, sc);
+  const auto t2 = clock::now();
+  flow::SteadySolver solver(og.linking, sc);  // topology and symbolic analysis
+  const auto t3 = clock::now();
   const flow::SteadyResult r = solver.solve(og.xy);
   out << std::setprecision(6) << "lift coefficient " << r.lift_coefficient << " (Kutta-Joukowski "
       << r.kutta_joukowski_lift << "), drag coefficient " << r.drag_coefficient << ", circulation " << r.circulation
@@ -273,6 +275,7 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   j["speed"] = c.U;
   j["far_radius_chords"] = c.far_radius;
   j["grid_seconds"] = std::chrono::duration<double>(t1 - t0).count();
+  j["symbolic_seconds"] = std::chrono::duration<double>(t3 - t2).count();
   j["assemble_seconds"] = r.assemble_seconds;
   j["solve_seconds"] = r.solve_seconds;
   std::ofstream(dir / "summary.json") << j.dump(2) << "\n";

@@ -2,6 +2,7 @@
 // Kutta condition, against the exact conformal-map solution (lift and surface cp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -29,7 +30,8 @@ struct FoilResult {
 // Gamma = -4 pi a U sin(alpha + beta), beta = -arg(c - centre), so (lift = -rho U Gamma)
 // C_L = 8 pi (a / chord) sin(alpha + beta) for any map with dz/dzeta -> 1 at infinity
 // (Joukowski and Karman-Trefftz both), chord = largest distance from the trailing edge.
-FoilResult foil(const grid::ConformalSection& sec, double alpha_deg, int n, double far_chords = 50.0) {
+FoilResult foil(const grid::ConformalSection& sec, double alpha_deg, int n, double far_chords = 50.0,
+               bool clockwise = false) {
   const double alpha = alpha_deg * pi / 180.0;
   const cplx rot = std::polar(1.0, -alpha);
   std::vector<Point> body;
@@ -38,6 +40,10 @@ FoilResult foil(const grid::ConformalSection& sec, double alpha_deg, int n, doub
     zeta.push_back(sec.circle_point(static_cast<double>(k) / n));
     const cplx z = rot * sec.map(zeta.back());
     body.push_back({z.real(), z.imag()});
+  }
+  if (clockwise) {  // same points from the trailing edge along the lower surface first
+    std::reverse(body.begin() + 1, body.end());
+    std::reverse(zeta.begin() + 1, zeta.end());
   }
   const double chord = flow::conformal_chord(sec);
   const cplx mid = rot * 0.5 * (sec.map(cplx(sec.c, 0.0)) + sec.map(sec.circle_point(0.5)));
@@ -113,3 +119,48 @@ INSTANTIATE_TEST_SUITE_P(
                       FoilCase{"Karman-Trefftz 0.1/0.05/10deg", karman_trefftz(0.1, 0.05, 10.0), 0.0},
                       FoilCase{"Karman-Trefftz 0.1/0.05/10deg", karman_trefftz(0.1, 0.05, 10.0), 5.0},
                       FoilCase{"Karman-Trefftz 0.1/0.05/10deg", karman_trefftz(0.1, 0.05, 10.0), 10.0}));
+
+TEST(FlowFoilOrientation, ClockwiseBodyGivesTheSameLift) {
+  const auto sec = grid::joukowski(0.1, 0.1);
+  const FoilResult ccw = foil(sec, 5.0, 128), cw = foil(sec, 5.0, 128, 50.0, true);
+  std::printf("Joukowski 0.1/0.1 at 5 deg, n = 128: CL %.6f (counter-clockwise body), %.6f (clockwise); "
+              "Gamma %.6f, %.6f\n", ccw.cl, cw.cl, ccw.gamma, cw.gamma);
+  EXPECT_NEAR(cw.cl, ccw.cl, 1e-9 + 1e-6 * std::abs(ccw.cl));
+  EXPECT_NEAR(cw.gamma, ccw.gamma, 1e-6 * std::abs(ccw.gamma));
+  EXPECT_LT(cw.cp_error, 0.1);
+}
+
+TEST(FlowCylinderSteady, ImposedCirculationWithVortexFarField) {
+  // Cylinder a = 0.5 (chord 1), U = 1, Gamma = -pi/2 imposed (no Kutta condition), far
+  // field phi = Gamma theta / 2 pi at R = 50: C_L = -2 Gamma / (U c) = pi, C_D = 0.
+  const int n = 128;
+  const double a = 0.5, gamma = -0.5 * pi;
+  std::vector<Point> body;
+  for (int k = 0; k < n; ++k) body.push_back({a * std::cos(2 * pi * k / n), a * std::sin(2 * pi * k / n)});
+  const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 50.0, 105);
+  flow::SteadyCase sc;
+  sc.sides.resize(1);
+  sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
+  sc.sides[0][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
+  sc.cut = flow::WakeCut{0, Side::East};
+  sc.kutta = false;
+  sc.circulation = gamma;
+  sc.chord = 2 * a;
+  sc.sharp_trailing_edge = false;
+  flow::SteadySolver solver(og.linking, sc);
+  const flow::SteadyResult r = solver.solve(og.xy);
+  double vt_error = 0;
+  for (std::size_t k = 0; k < r.surface.points.size(); ++k) {
+    const double th = 2 * pi * static_cast<double>(k) / n;
+    vt_error = std::max(vt_error, std::abs(r.surface.vt[k] - (-2 * std::sin(th) + gamma / (2 * pi * a))));
+  }
+  std::printf("cylinder, imposed Gamma = -pi/2: CL %.6f (exact pi), KJ %.6f, CD %.2e, surface circulation %.6f, max vt "
+              "error %.3e\n", r.lift_coefficient, r.kutta_joukowski_lift, r.drag_coefficient, r.surface_circulation,
+              vt_error);
+  EXPECT_NEAR(r.circulation, gamma, 1e-12);
+  EXPECT_NEAR(r.kutta_joukowski_lift, pi, 1e-12);
+  EXPECT_NEAR(r.lift_coefficient, pi, 2e-3 * pi);
+  EXPECT_NEAR(r.surface_circulation, gamma, 1e-3);
+  EXPECT_LT(std::abs(r.drag_coefficient), 1e-3);
+  EXPECT_LT(vt_error, 5e-3);
+}

@@ -133,3 +133,45 @@ TEST(FlowNaca, RunCommandHelpAndInputErrors) {
   EXPECT_NE(e.find("bad.toml:7: boundary.condition: 'slip'"), std::string::npos) << e;
   EXPECT_NE(e.find("no [[boundary]] for segment 1 side North"), std::string::npos) << e;
 }
+
+TEST(FlowRun, GeneralSegmentedGridCase) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_flow_corner";
+  std::ostringstream out, err;
+  const int rc = app::run_segwave(
+      {"run", (fs::path(SEGWAVE_SOURCE_DIR) / "cases/corner_flow_steady/input.toml").string(), "--out", dir.string()},
+      out, err);
+  ASSERT_EQ(rc, 0) << err.str();
+  std::ifstream csv(dir / "surface.csv");
+  std::string line;
+  std::getline(csv, line);
+  double err_vt = 0;
+  int n = 0;
+  while (std::getline(csv, line)) {
+    double x, y, s, cp, vt;
+    char c;
+    std::istringstream ls(line);
+    ls >> x >> c >> y >> c >> s >> c >> cp >> c >> vt;
+    const double th = std::atan2(y, x);
+    err_vt = std::max(err_vt, std::abs(vt - (1 - std::sin(th))));
+    EXPECT_NEAR(cp, 1 - vt * vt, 1e-8);  // csv has 10 digits
+    ++n;
+  }
+  std::printf("corner flow: %d surface points, max vt error %.3e\n", n, err_vt);
+  EXPECT_EQ(n, 13);
+  EXPECT_LT(err_vt, 3e-3);  // measured 2.1e-3 (13 points over 60 degrees, one-sided at the ends)
+  EXPECT_TRUE(fs::exists(dir / "flow_2.vts"));
+}
+
+TEST(FlowRun, GeneralGridConditionsAreCheckedAgainstTheSides) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_flow_corner_errors";
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.toml") << "[grid]\nfile = \"" << (fs::path(SEGWAVE_SOURCE_DIR) / "cases/quarter_annulus/quarter_annulus.toml").string()
+                                   << "\"\n[[boundary]]\nsegment = 1\nside = \"east\"\ncondition = \"wall\"\n";
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_segwave({"run", (dir / "case.toml").string(), "--out", (dir / "out").string()}, out, err), 1);
+  const std::string e = err.str();
+  EXPECT_NE(e.find("case.toml:3: boundary: segment 1 side East is a matched side"), std::string::npos) << e;
+  EXPECT_NE(e.find("no [[boundary]] for fixed segment 2 side East"), std::string::npos) << e;
+}

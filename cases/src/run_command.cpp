@@ -14,9 +14,12 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "grid_input.hpp"
 #include "segwave/flow/ogrid.hpp"
 #include "segwave/flow/steady.hpp"
+#include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/curve.hpp"
+#include "segwave/grid/elliptic.hpp"
 #include "segwave/grid/error.hpp"
 #include "segwave/postprocess/vtk_fields.hpp"
 
@@ -34,8 +37,16 @@ struct RunOptions {
   bool no_vtk = false;
 };
 
+struct BoundaryEntry {
+  int segment = 1;  // 1-based
+  Side side = Side::South;
+  flow::SideBc bc;
+  int line = 0;
+};
+
 struct FlowCase {
   double U = 1.0;
+  // O-grid mode (no [grid] file): the body section and the O-grid.
   std::string section = "naca";
   std::string digits = "0012";
   bool sharp = true;
@@ -46,10 +57,17 @@ struct FlowCase {
   double far_radius = 50.0;  // chords
   int radial_points = 155;
   double generated_ratio = 2.5;
-  std::vector<std::array<flow::SideBc, 4>> sides{std::array<flow::SideBc, 4>{}};
-  std::array<bool, 4> side_given{};
+  // General mode: a segmented grid from a grid input (TOML case or INMESH deck).
+  std::string grid_file;  // resolved against the case file's folder
+  bool has_body = true;
+  int body_segment = 1;  // 1-based
+  Side body_side = Side::South;
+  Point vortex_centre{0.0, 0.0};
+  bool vortex_centre_given = false;
+  std::vector<BoundaryEntry> boundaries;
   bool has_cut = false;
-  flow::WakeCut cut;
+  int cut_segment = 1;  // 1-based
+  Side cut_side = Side::East;
   bool kutta = true;
   double circulation = 0.0;
 };
@@ -113,37 +131,60 @@ FlowCase read_case(const fs::path& file) {
   if (auto* t = root["stream"].as_table()) {
     r.unknown_keys(*t, {"speed"}, "[stream]");
     r.get(*t, "speed", c.U, "stream");
+    if (c.U == 0.0) r.add(t->get("speed"), "stream.speed: must not be 0");
+  }
+  const toml::table* grid_t = root["grid"].as_table();
+  const bool general = grid_t && grid_t->contains("file");
+  if (grid_t) {
+    if (general) {
+      r.unknown_keys(*grid_t, {"file"}, "[grid] (with file)");
+      r.get(*grid_t, "file", c.grid_file, "grid");
+      c.grid_file = (file.parent_path() / c.grid_file).string();
+    } else {
+      r.unknown_keys(*grid_t, {"far_radius", "radial_points", "generated_ratio"}, "[grid]");
+      r.get(*grid_t, "far_radius", c.far_radius, "grid");
+      r.get(*grid_t, "radial_points", c.radial_points, "grid");
+      r.get(*grid_t, "generated_ratio", c.generated_ratio, "grid");
+      if (c.radial_points < 5) r.add(grid_t->get("radial_points"), "grid.radial_points: need >= 5");
+      if (!(c.far_radius > 1.0)) r.add(grid_t->get("far_radius"), "grid.far_radius: need > 1 (chords)");
+    }
   }
   if (auto* t = root["body"].as_table()) {
-    r.unknown_keys(*t, {"section", "digits", "sharp_trailing_edge", "chord", "alpha_deg", "eps", "delta", "tau_deg",
-                        "radius", "points"},
-                   "[body]");
-    r.get(*t, "section", c.section, "body");
-    r.get(*t, "digits", c.digits, "body");
-    r.get(*t, "sharp_trailing_edge", c.sharp, "body");
-    r.get(*t, "chord", c.chord, "body");
-    r.get(*t, "alpha_deg", c.alpha_deg, "body");
-    r.get(*t, "eps", c.eps, "body");
-    r.get(*t, "delta", c.delta, "body");
-    r.get(*t, "tau_deg", c.tau_deg, "body");
-    r.get(*t, "radius", c.radius, "body");
-    r.get(*t, "points", c.points, "body");
-    if (c.section != "naca" && c.section != "joukowski" && c.section != "karman_trefftz" && c.section != "circle")
-      r.add(t->get("section"), "body.section: '" + c.section + "' (use naca, joukowski, karman_trefftz or circle)");
-    if (c.points < 16) r.add(t->get("points"), "body.points: " + std::to_string(c.points) + " (need >= 16)");
-    if (c.section == "naca" && !c.sharp)
-      r.add(t->get("sharp_trailing_edge"), "body.sharp_trailing_edge: an O-grid with a Kutta condition needs a closed "
-                                           "(sharp) section");
+    if (general) {
+      r.unknown_keys(*t, {"segment", "side", "chord", "sharp_trailing_edge"}, "[body] (general grid)");
+      std::string side_s = "south";
+      r.get(*t, "segment", c.body_segment, "body");
+      r.get(*t, "side", side_s, "body");
+      r.get(*t, "chord", c.chord, "body");
+      r.get(*t, "sharp_trailing_edge", c.sharp, "body");
+      if (auto side = side_named(side_s)) c.body_side = *side;
+      else r.add(t->get("side"), "body.side: '" + side_s + "' (east, north, west or south)");
+    } else {
+      r.unknown_keys(*t, {"section", "digits", "sharp_trailing_edge", "chord", "alpha_deg", "eps", "delta", "tau_deg",
+                          "radius", "points"},
+                     "[body]");
+      r.get(*t, "section", c.section, "body");
+      r.get(*t, "digits", c.digits, "body");
+      r.get(*t, "sharp_trailing_edge", c.sharp, "body");
+      r.get(*t, "chord", c.chord, "body");
+      r.get(*t, "alpha_deg", c.alpha_deg, "body");
+      r.get(*t, "eps", c.eps, "body");
+      r.get(*t, "delta", c.delta, "body");
+      r.get(*t, "tau_deg", c.tau_deg, "body");
+      r.get(*t, "radius", c.radius, "body");
+      r.get(*t, "points", c.points, "body");
+      if (c.section != "naca" && c.section != "joukowski" && c.section != "karman_trefftz" && c.section != "circle")
+        r.add(t->get("section"), "body.section: '" + c.section + "' (use naca, joukowski, karman_trefftz or circle)");
+      if (c.points < 16) r.add(t->get("points"), "body.points: " + std::to_string(c.points) + " (need >= 16)");
+      if (c.section == "naca" && !c.sharp)
+        r.add(t->get("sharp_trailing_edge"), "body.sharp_trailing_edge: an O-grid with a Kutta condition needs a "
+                                             "closed (sharp) section");
+    }
+    if (!(c.chord > 0)) r.add(t->get("chord"), "body.chord: need > 0");
+  } else if (general) {
+    c.has_body = false;
   } else {
     r.add(nullptr, "missing [body]");
-  }
-  if (auto* t = root["grid"].as_table()) {
-    r.unknown_keys(*t, {"far_radius", "radial_points", "generated_ratio"}, "[grid]");
-    r.get(*t, "far_radius", c.far_radius, "grid");
-    r.get(*t, "radial_points", c.radial_points, "grid");
-    r.get(*t, "generated_ratio", c.generated_ratio, "grid");
-    if (c.radial_points < 5) r.add(t->get("radial_points"), "grid.radial_points: need >= 5");
-    if (!(c.far_radius > 1.0)) r.add(t->get("far_radius"), "grid.far_radius: need > 1 (chords)");
   }
   if (auto* arr = root["boundary"].as_array()) {
     for (auto& node : *arr) {
@@ -153,51 +194,69 @@ FlowCase read_case(const fs::path& file) {
         continue;
       }
       r.unknown_keys(*t, {"segment", "side", "condition", "value"}, "[[boundary]]");
-      int seg = 1;
+      BoundaryEntry e;
+      e.line = static_cast<int>(t->source().begin.line);
       std::string side_s, cond;
-      double value = 0.0;
-      r.get(*t, "segment", seg, "boundary");
+      r.get(*t, "segment", e.segment, "boundary");
       r.get(*t, "side", side_s, "boundary");
       r.get(*t, "condition", cond, "boundary");
-      r.get(*t, "value", value, "boundary");
+      r.get(*t, "value", e.bc.value, "boundary");
       const auto side = side_named(side_s);
-      if (seg != 1) r.add(t->get("segment"), "boundary.segment: the O-grid has one segment (1)");
-      if (!side || (*side != Side::South && *side != Side::North)) {
-        r.add(t->get("side"), "boundary.side: '" + side_s + "' (the O-grid's fixed sides are south and north)");
+      if (!general && e.segment != 1) r.add(t->get("segment"), "boundary.segment: the O-grid has one segment (1)");
+      if (!side || (!general && *side != Side::South && *side != Side::North)) {
+        r.add(t->get("side"), "boundary.side: '" + side_s +
+                                  (general ? "' (east, north, west or south)"
+                                           : "' (the O-grid's fixed sides are south and north)"));
         continue;
       }
-      flow::SideBc bc;
-      if (cond == "body") bc.kind = flow::SideBc::Kind::Body;
-      else if (cond == "wall") bc.kind = flow::SideBc::Kind::Wall;
-      else if (cond == "flux") bc.kind = flow::SideBc::Kind::Flux;
-      else if (cond == "potential") bc.kind = flow::SideBc::Kind::Potential;
-      else if (cond == "vortex") bc.kind = flow::SideBc::Kind::Vortex;
+      e.side = *side;
+      if (cond == "body") e.bc.kind = flow::SideBc::Kind::Body;
+      else if (cond == "wall") e.bc.kind = flow::SideBc::Kind::Wall;
+      else if (cond == "flux") e.bc.kind = flow::SideBc::Kind::Flux;
+      else if (cond == "potential") e.bc.kind = flow::SideBc::Kind::Potential;
+      else if (cond == "vortex") e.bc.kind = flow::SideBc::Kind::Vortex;
       else {
         r.add(t->get("condition"), "boundary.condition: '" + cond + "' (use body, wall, flux, potential or vortex)");
         continue;
       }
-      bc.value = value;
-      c.sides[0][grid::side_index(*side)] = bc;
-      c.side_given[grid::side_index(*side)] = true;
+      for (const auto& o : c.boundaries)
+        if (o.segment == e.segment && o.side == e.side)
+          r.add(t, "boundary: segment " + std::to_string(e.segment) + " side " + std::string(grid::side_name(e.side)) +
+                       " is given twice (also line " + std::to_string(o.line) + ")");
+      c.boundaries.push_back(e);
     }
   }
-  for (Side s : {Side::South, Side::North})
-    if (!c.side_given[grid::side_index(s)])
-      r.add(nullptr, "no [[boundary]] for segment 1 side " + std::string(grid::side_name(s)) +
-                         " (every fixed side needs an explicit condition)");
+  if (!general)
+    for (Side s : {Side::South, Side::North}) {
+      bool given = false;
+      for (const auto& e : c.boundaries) given |= e.side == s;
+      if (!given)
+        r.add(nullptr, "no [[boundary]] for segment 1 side " + std::string(grid::side_name(s)) +
+                           " (every fixed side needs an explicit condition)");
+    }
   if (auto* t = root["wake"].as_table()) {
-    r.unknown_keys(*t, {"segment", "side", "kutta", "circulation"}, "[wake]");
-    int seg = 1;
+    r.unknown_keys(*t, {"segment", "side", "kutta", "circulation", "vortex_centre"}, "[wake]");
     std::string side_s = "east";
-    r.get(*t, "segment", seg, "wake");
+    r.get(*t, "segment", c.cut_segment, "wake");
     r.get(*t, "side", side_s, "wake");
     r.get(*t, "kutta", c.kutta, "wake");
     r.get(*t, "circulation", c.circulation, "wake");
+    if (const toml::array* v = (*t)["vortex_centre"].as_array()) {
+      if (v->size() == 2 && (*v)[0].value<double>() && (*v)[1].value<double>()) {
+        c.vortex_centre = {*(*v)[0].value<double>(), *(*v)[1].value<double>()};
+        c.vortex_centre_given = true;
+      } else {
+        r.add(t->get("vortex_centre"), "wake.vortex_centre: expected [x, y]");
+      }
+    }
     const auto side = side_named(side_s);
-    if (seg != 1 || !side || (*side != Side::East && *side != Side::West))
+    if (!side)
+      r.add(t->get("side"), "wake.side: '" + side_s + "' (east, north, west or south)");
+    else if (!general && (c.cut_segment != 1 || (*side != Side::East && *side != Side::West)))
       r.add(t, "wake: the cut of the O-grid is the matched connection segment 1, side east (or west)");
     else
-      c.has_cut = true, c.cut = {0, *side};
+      c.has_cut = true, c.cut_side = *side;
+    if (c.kutta && !c.has_body) r.add(t->get("kutta"), "wake.kutta: the Kutta condition needs a [body]");
   } else {
     c.kutta = false;
   }
@@ -205,47 +264,99 @@ FlowCase read_case(const fs::path& file) {
   return c;
 }
 
+// Checks a general grid's conditions against its sides: every fixed side has exactly one,
+// none is on a matched side; the wake and the body sides exist and are matched / fixed.
+void check_against_grid(const FlowCase& c, const grid::GridSpec& spec, const std::string& source) {
+  std::vector<std::string> problems;
+  const int n = spec.n_segments();
+  auto label = [](int seg, Side side) { return "segment " + std::to_string(seg) + " side " + std::string(grid::side_name(side)); };
+  for (const auto& e : c.boundaries) {
+    if (e.segment < 1 || e.segment > n) {
+      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: segment " + std::to_string(e.segment) +
+                         " (the grid has " + std::to_string(n) + ")");
+      continue;
+    }
+    if (!spec.segment(e.segment).side(e.side).fixed())
+      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: " + label(e.segment, e.side) +
+                         " is a matched side (conditions go on fixed sides)");
+  }
+  for (int s = 1; s <= n; ++s)
+    for (Side side : grid::all_sides) {
+      if (!spec.segment(s).side(side).fixed()) continue;
+      bool given = false;
+      for (const auto& e : c.boundaries) given |= e.segment == s && e.side == side;
+      if (!given) problems.push_back(source + ": no [[boundary]] for fixed " + label(s, side));
+    }
+  if (c.has_cut && (c.cut_segment < 1 || c.cut_segment > n || spec.segment(c.cut_segment).side(c.cut_side).fixed()))
+    problems.push_back(source + ": wake: " + label(c.cut_segment, c.cut_side) + " is not a matched side of the grid");
+  if (c.has_body && (c.body_segment < 1 || c.body_segment > n || !spec.segment(c.body_segment).side(c.body_side).fixed()))
+    problems.push_back(source + ": body: " + label(c.body_segment, c.body_side) + " is not a fixed side of the grid");
+  if (!problems.empty()) throw InputError(source, problems);
+}
+
 int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   using clock = std::chrono::steady_clock;
   const FlowCase c = read_case(opt.input);
   const auto t0 = clock::now();
-  // Body points from the trailing edge, counter-clockwise at zero incidence; chord, centre.
-  std::vector<Point> body;
+  const bool general = !c.grid_file.empty();
+  flow::OGrid og;  // the grid (an O-grid, or any segmented grid in general mode)
   double chord = c.chord;
-  Point centre{0, 0};
-  const double alpha = c.alpha_deg * pi / 180.0;
-  if (c.section == "naca") {
-    const grid::Curve curve = grid::make_naca(c.digits, true, {c.chord, c.alpha_deg, {0.0, 0.0}});
-    for (int k = 0; k < c.points; ++k) body.push_back(curve.point_at_parameter(static_cast<double>(k) / c.points));
-    centre = {0.5 * c.chord * std::cos(alpha), -0.5 * c.chord * std::sin(alpha)};
-  } else if (c.section == "circle") {
-    for (int k = 0; k < c.points; ++k)
-      body.push_back({c.radius * std::cos(2 * pi * k / c.points), c.radius * std::sin(2 * pi * k / c.points)});
-    chord = 2 * c.radius;
+  Point centre = c.vortex_centre;
+  if (general) {
+    og.spec = read_grid_input(c.grid_file);
+    check_against_grid(c, og.spec, opt.input);
+    og.linking = grid::Linking::build(og.spec);
+    og.xy = grid::initial_coordinates(og.spec, og.linking);
+    grid::EllipticGenerator gen(og.linking);
+    grid::GenerationOptions go;
+    og.generation = gen.generate(grid::control_functions(og.spec, og.linking, og.xy), og.xy, go);
+    SEGWAVE_REQUIRE(og.generation.converged, c.grid_file << ": grid generation did not converge in "
+                                                          << og.generation.iterations << " iterations");
+    out << "grid " << c.grid_file << ": " << og.linking.n_segments() << " segments, " << og.linking.n_points()
+        << " points, generated in " << og.generation.iterations << " iterations\n";
   } else {
-    const grid::ConformalSection sec{{-c.eps, c.delta}, 1.0, c.section == "joukowski" ? 0.0 : c.tau_deg * pi / 180.0};
-    const double native = flow::conformal_chord(sec), scale = c.chord / native;
-    const std::complex<double> rot = std::polar(scale, -alpha);
-    for (int k = 0; k < c.points; ++k) {
-      const std::complex<double> z = rot * sec.map(sec.circle_point(static_cast<double>(k) / c.points));
-      body.push_back({z.real(), z.imag()});
+    // Body points from the trailing edge, counter-clockwise at zero incidence; chord, centre.
+    std::vector<Point> body;
+    const double alpha = c.alpha_deg * pi / 180.0;
+    if (c.section == "naca") {
+      const grid::Curve curve = grid::make_naca(c.digits, true, {c.chord, c.alpha_deg, {0.0, 0.0}});
+      for (int k = 0; k < c.points; ++k) body.push_back(curve.point_at_parameter(static_cast<double>(k) / c.points));
+      centre = {0.5 * c.chord * std::cos(alpha), -0.5 * c.chord * std::sin(alpha)};
+    } else if (c.section == "circle") {
+      for (int k = 0; k < c.points; ++k)
+        body.push_back({c.radius * std::cos(2 * pi * k / c.points), c.radius * std::sin(2 * pi * k / c.points)});
+      chord = 2 * c.radius;
+      centre = {0.0, 0.0};
+    } else {
+      const grid::ConformalSection sec{{-c.eps, c.delta}, 1.0, c.section == "joukowski" ? 0.0 : c.tau_deg * pi / 180.0};
+      const double native = flow::conformal_chord(sec), scale = c.chord / native;
+      const std::complex<double> rot = std::polar(scale, -alpha);
+      for (int k = 0; k < c.points; ++k) {
+        const std::complex<double> z = rot * sec.map(sec.circle_point(static_cast<double>(k) / c.points));
+        body.push_back({z.real(), z.imag()});
+      }
+      const std::complex<double> mid = rot * 0.5 * (sec.map(sec.circle_point(0.0)) + sec.map(sec.circle_point(0.5)));
+      centre = {mid.real(), mid.imag()};
     }
-    const std::complex<double> mid = rot * 0.5 * (sec.map(sec.circle_point(0.0)) + sec.map(sec.circle_point(0.5)));
-    centre = {mid.real(), mid.imag()};
+    if (c.vortex_centre_given) centre = c.vortex_centre;
+    og = flow::make_o_grid(body, centre, c.far_radius * chord, c.radial_points, true, c.generated_ratio);
+    out << "O-grid: " << og.linking.n_points() << " points (" << c.points << " x " << c.radial_points << "), "
+        << og.generated_rings << " rings from the elliptic generator (" << og.generation.iterations
+        << " iterations)\n";
   }
-  const flow::OGrid og = flow::make_o_grid(body, centre, c.far_radius * chord, c.radial_points, true, c.generated_ratio);
   const auto t1 = clock::now();
-  out << "O-grid: " << og.linking.n_points() << " points (" << c.points << " x " << c.radial_points << "), "
-      << og.generated_rings << " rings from the elliptic generator (" << og.generation.iterations << " iterations)\n";
   flow::SteadyCase sc;
   sc.U = c.U;
-  sc.sides = c.sides;
-  if (c.has_cut) sc.cut = c.cut;
+  sc.sides.assign(static_cast<std::size_t>(og.linking.n_segments()), std::array<flow::SideBc, 4>{});
+  for (const auto& e : c.boundaries) sc.sides[e.segment - 1][grid::side_index(e.side)] = e.bc;
+  if (c.has_cut) sc.cut = flow::WakeCut{c.cut_segment - 1, c.cut_side};
   sc.kutta = c.kutta && c.has_cut;
   sc.circulation = c.circulation;
   sc.vortex_centre = centre;
   sc.chord = chord;
-  sc.sharp_trailing_edge = c.section != "circle";
+  sc.body_segment = c.has_body ? c.body_segment - 1 : -1;
+  sc.body_side = c.body_side;
+  sc.sharp_trailing_edge = general ? c.sharp : c.section != "circle";
   const auto t2 = clock::now();
   flow::SteadySolver solver(og.linking, sc);  // topology and symbolic analysis
   const auto t3 = clock::now();
@@ -267,19 +378,22 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   j["wake_jump"] = r.jump;
   j["unknowns"] = r.unknowns;
   j["points"] = og.linking.n_points();
-  j["body_points"] = c.points;
-  j["radial_points"] = c.radial_points;
-  j["generated_rings"] = og.generated_rings;
+  j["segments"] = og.linking.n_segments();
+  if (!general) {
+    j["body_points"] = c.points;
+    j["radial_points"] = c.radial_points;
+    j["generated_rings"] = og.generated_rings;
+    j["far_radius_chords"] = c.far_radius;
+  }
   j["chord"] = chord;
-  j["alpha_deg"] = c.alpha_deg;
+  if (!general) j["alpha_deg"] = c.alpha_deg;
   j["speed"] = c.U;
-  j["far_radius_chords"] = c.far_radius;
   j["grid_seconds"] = std::chrono::duration<double>(t1 - t0).count();
   j["symbolic_seconds"] = std::chrono::duration<double>(t3 - t2).count();
   j["assemble_seconds"] = r.assemble_seconds;
   j["solve_seconds"] = r.solve_seconds;
   std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
-  {
+  if (c.has_body) {
     std::ofstream csv(dir / "surface.csv");
     csv << "x,y,s,cp,vt\n" << std::setprecision(10);
     for (std::size_t k = 0; k < r.surface.points.size(); ++k)
@@ -299,11 +413,16 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
       auto& vel = b.vectors["velocity"];
       std::vector<std::vector<double>> jumps;
       if (c.has_cut) jumps = {std::vector<double>(solver.laplace().cut_points(0).size(), r.jump)};
+      grid::segment_coordinates(L, og.xy, s, b.x, b.y);  // ghost corners completed as parallelograms
       for (int jj = 0; jj < b.nj; ++jj)
         for (int ii = 0; ii < b.ni; ++ii) {
-          const int g = L.global(s, ii, jj);
-          b.x.push_back(og.xy.x[g]), b.y.push_back(og.xy.y[g]);
-          phi.push_back(flow::local_value(solver.laplace(), r.phi, jumps, s, ii, jj));
+          int li = ii, lj = jj;
+          if (L.global(s, li, lj) < 0) {  // ghost corner (irregular junction): the inner corner's values
+            li = ii == 0 ? 1 : ii - 1;
+            lj = jj == 0 ? 1 : jj - 1;
+          }
+          const int g = L.global(s, li, lj);
+          phi.push_back(flow::local_value(solver.laplace(), r.phi, jumps, s, li, lj));
           cp.push_back(r.cp[g]);
           vel[0].push_back(r.velocity.x[g]), vel[1].push_back(r.velocity.y[g]);
         }
@@ -311,7 +430,7 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
     }
     postprocess::write_field_vtm(dir, "flow", blocks);
   }
-  out << "wrote " << (dir / "summary.json").string() << ", " << (dir / "surface.csv").string()
+  out << "wrote " << (dir / "summary.json").string() << (c.has_body ? ", " + (dir / "surface.csv").string() : "")
       << (opt.no_vtk ? "" : ", " + (dir / "flow.vtm").string()) << "\n";
   return 0;
 }

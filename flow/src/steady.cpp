@@ -33,6 +33,9 @@ std::vector<WakeCut> cuts_of(const SteadyCase& p) {
 SteadySolver::SteadySolver(const grid::Linking& linking, SteadyCase problem)
     : case_(std::move(problem)), laplace_(linking, conditions_of(linking, case_.sides), cuts_of(case_)) {
   SEGWAVE_REQUIRE(!case_.kutta || case_.cut, "flow: the Kutta condition needs a wake cut");
+  SEGWAVE_REQUIRE(!case_.kutta || case_.body_segment >= 0, "flow: the Kutta condition needs a body");
+  SEGWAVE_REQUIRE(case_.body_segment < linking.n_segments(), "flow: body on segment " << case_.body_segment + 1
+                                                                 << " of " << linking.n_segments());
   SEGWAVE_REQUIRE(case_.U != 0.0, "flow: the stream speed U must not be 0");
 }
 
@@ -49,9 +52,11 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
 
   // Body orientation (the sense of increasing k) for the vortex far field.
   const std::vector<double> zero(static_cast<std::size_t>(np), 0.0);
-  const BodySurface shape = body_surface(laplace_, xy, zero, {}, case_.body_segment, case_.body_side, U,
-                                         case_.sharp_trailing_edge);
-  const double sense = shape.orientation;
+  const bool has_body = case_.body_segment >= 0;
+  const double sense = has_body ? body_surface(laplace_, xy, zero, {}, case_.body_segment, case_.body_side, U,
+                                               case_.sharp_trailing_edge)
+                                      .orientation
+                                : 1.0;
 
   // Right-hand sides: phi_0 (U, no jump) and phi_1 (unit jump, U = 0).
   LaplaceData d0, d1;
@@ -119,11 +124,14 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   std::vector<std::vector<double>> jumps;
   if (has_cut) jumps = {std::vector<double>(laplace_.cut_points(0).size(), J)};
   r.circulation = J * sense;
-  r.surface = body_surface(laplace_, xy, r.phi, jumps, case_.body_segment, case_.body_side, U, case_.sharp_trailing_edge);
-  const Forces f = pressure_forces(r.surface, case_.chord);
-  r.lift_coefficient = f.cy;
-  r.drag_coefficient = f.cx;
-  r.surface_circulation = f.circulation;
+  if (has_body) {
+    r.surface =
+        body_surface(laplace_, xy, r.phi, jumps, case_.body_segment, case_.body_side, U, case_.sharp_trailing_edge);
+    const Forces f = pressure_forces(r.surface, case_.chord);
+    r.lift_coefficient = f.cy;
+    r.drag_coefficient = f.cx;
+    r.surface_circulation = f.circulation;
+  }
   r.kutta_joukowski_lift = -2.0 * r.circulation / (U * case_.chord);
   PointField g = point_gradient(laplace_, xy, r.phi, jumps);
   r.cp.resize(static_cast<std::size_t>(np));

@@ -31,7 +31,8 @@ using SideBcs = std::vector<std::array<SideBc, 4>>;
 struct SteadyCase {
   double U = 1.0;
   SideBcs sides;             ///< per segment, indexed by side_index()
-  int body_segment = 0;      ///< the body is this fixed side (a closed loop for a lifting body)
+  int body_segment = 0;      ///< the body is this fixed side (a closed loop for a lifting body); -1: none
+                             ///< (no surface, forces or Kutta condition; vortex sense +1)
   grid::Side body_side = grid::Side::South;
   std::optional<WakeCut> cut;  ///< from the trailing edge (point 0 of the body) to the far field
   bool kutta = true;           ///< else the circulation below is imposed

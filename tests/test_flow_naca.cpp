@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,7 +24,12 @@ constexpr double pi = std::numbers::pi;
 // sheet, Kutta: equal and opposite tangential velocity on the two trailing-edge panels);
 // the section is placed at the angle of attack, stream U = 1 along +x. Returns C_L from
 // Kutta-Joukowski, -2 Gamma / (U c), Gamma counter-clockwise = gamma * perimeter.
-double hess_smith_cl(const std::string& digits, double alpha_deg, int n) {
+struct PanelSolution {
+  double cl = 0;
+  std::vector<double> vt;  ///< tangential velocity at the panel midpoints (along the node order)
+};
+
+PanelSolution hess_smith(const std::string& digits, double alpha_deg, int n) {
   const grid::Curve c = grid::make_naca(digits, true, {1.0, alpha_deg, {0.0, 0.0}});
   std::vector<grid::Point> p;
   for (int k = 0; k <= n; ++k) p.push_back(c.point_at_parameter(static_cast<double>(k) / n));  // closed: p[n] = p[0]
@@ -65,8 +71,21 @@ double hess_smith_cl(const std::string& digits, double alpha_deg, int n) {
   const Eigen::VectorXd x = A.partialPivLu().solve(b);
   double perimeter = 0;
   for (double l : len) perimeter += l;
-  return -2.0 * x(n) * perimeter;
+  PanelSolution sol;
+  sol.cl = -2.0 * x(n) * perimeter;
+  for (int i = 0; i < n; ++i) {
+    double v = tx[i];  // free stream (1, 0)
+    for (int j = 0; j < n; ++j) {
+      double su, sv, vu, vv;
+      influence(i, j, su, sv, vu, vv);
+      v += x(j) * (su * tx[i] + sv * ty[i]) + x(n) * (vu * tx[i] + vv * ty[i]);
+    }
+    sol.vt.push_back(v);
+  }
+  return sol;
 }
+
+double hess_smith_cl(const std::string& digits, double alpha_deg, int n) { return hess_smith(digits, alpha_deg, n).cl; }
 
 }  // namespace
 
@@ -80,41 +99,101 @@ TEST(FlowNaca, HessSmithPanelMethodConverges) {
   EXPECT_NEAR(c2, 0.60, 0.02);  // published inviscid values for NACA 0012 at 5 degrees are ~0.60
 }
 
-TEST(FlowNaca, Naca0012AtFiveDegreesCaseMatchesPanelMethod) {
+namespace {
+
+struct CaseRun {
+  int rc = -1;
+  std::string err;
+  nlohmann::json summary;
+  std::vector<double> cp;  // surface.csv
+};
+
+// Runs cases/naca0012_steady/input.toml through `segwave run`, cut down to the given points.
+CaseRun run_naca_case(int points, int radial, const std::string& name) {
   namespace fs = std::filesystem;
-  // The case file, cut down: fewer points, same far field and conditions.
   std::ifstream in(fs::path(SEGWAVE_SOURCE_DIR) / "cases/naca0012_steady/input.toml");
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
   auto replace = [&](const std::string& key, const std::string& value) {
     const auto a = text.find("\n" + key + " = ");
-    ASSERT_NE(a, std::string::npos) << key;
+    if (a == std::string::npos) throw std::runtime_error("no key " + key);
     const auto e = text.find('\n', a + 1);
     text.replace(a + 1, e - a - 1, key + " = " + value);
   };
-  replace("points", "128");
-  replace("radial_points", "103");
-  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_flow_naca";
+  replace("points", std::to_string(points));
+  replace("radial_points", std::to_string(radial));
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / name;
   fs::create_directories(dir);
   std::ofstream(dir / "input.toml") << text;
   std::ostringstream out, err;
-  const int rc = app::run_segwave({"run", (dir / "input.toml").string(), "--out", (dir / "out").string()}, out, err);
-  ASSERT_EQ(rc, 0) << err.str();
-  nlohmann::json j;
-  std::ifstream(dir / "out/summary.json") >> j;
-  const double cl = j["lift_coefficient"].get<double>(), cd = j["drag_coefficient"].get<double>();
+  CaseRun r;
+  r.rc = app::run_segwave({"run", (dir / "input.toml").string(), "--out", (dir / "out").string()}, out, err);
+  r.err = err.str();
+  if (r.rc != 0) return r;
+  std::ifstream(dir / "out/summary.json") >> r.summary;
+  std::ifstream csv(dir / "out/surface.csv");
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ls(line);
+    double x, y, s, c, vt;
+    ls >> x >> y >> s >> c >> vt;
+    r.cp.push_back(c);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(FlowNaca, Naca0012AtFiveDegreesCaseMatchesPanelMethod) {
+  namespace fs = std::filesystem;
+  // The case file, cut down: 128 x 103 points, same far field and conditions.
+  const CaseRun run = run_naca_case(128, 103, "test_flow_naca");
+  ASSERT_EQ(run.rc, 0) << run.err;
+  const double cl = run.summary["lift_coefficient"].get<double>(), cd = run.summary["drag_coefficient"].get<double>();
   // Panel value extrapolated to zero panel size (the method converges at first order here).
   const double panel = 2 * hess_smith_cl("0012", 5.0, 800) - hess_smith_cl("0012", 5.0, 400), thin = 2 * pi * 5.0 * pi / 180.0;
   std::printf("NACA 0012 5 deg (128 x 103): CL %.5f, CD %.2e, KJ %.5f; panel %.5f; thin airfoil %.5f\n", cl, cd,
-              j["kutta_joukowski_lift_coefficient"].get<double>(), panel, thin);
+              run.summary["kutta_joukowski_lift_coefficient"].get<double>(), panel, thin);
   EXPECT_NEAR(cl, panel, 0.0025 * panel);
   EXPECT_GT(cl, thin * 1.05);  // thickness raises the lift slope above 2 pi (about 10% for 12%)
   EXPECT_LT(cl, thin * 1.15);
   EXPECT_LT(std::abs(cd), 2e-3);
-  EXPECT_TRUE(fs::exists(dir / "out/surface.csv"));
-  EXPECT_TRUE(fs::exists(dir / "out/flow.vtm"));
-  EXPECT_TRUE(fs::exists(dir / "out/flow_1.vts"));
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_flow_naca/out";
+  EXPECT_TRUE(fs::exists(dir / "surface.csv"));
+  EXPECT_TRUE(fs::exists(dir / "flow.vtm"));
+  EXPECT_TRUE(fs::exists(dir / "flow_1.vts"));
+}
+
+TEST(FlowNaca, SurfacePressureConvergesToThePanelMethod) {
+  // Panel method with 1024 panels on the same parametrisation: the case's body point k is
+  // panel node (1024 / points) k, whose value is the mean of its two panels' midpoints.
+  const PanelSolution ps = hess_smith("0012", 5.0, 1024);
+  auto compare = [&](int points, int radial, double& max_diff, double& rms) {
+    const CaseRun run = run_naca_case(points, radial, "test_flow_naca_" + std::to_string(points));
+    ASSERT_EQ(run.rc, 0) << run.err;
+    ASSERT_EQ(static_cast<int>(run.cp.size()), points + 1);
+    const int stride = 1024 / points;
+    max_diff = 0, rms = 0;
+    int count = 0;
+    for (int k = 3; k <= points - 3; ++k) {  // away from the trailing-edge stagnation point
+      const double v = 0.5 * (ps.vt[stride * k - 1] + ps.vt[stride * k]);
+      const double d = std::abs(run.cp[k] - (1 - v * v));
+      max_diff = std::max(max_diff, d), rms += d * d, ++count;
+    }
+    rms = std::sqrt(rms / count);
+  };
+  double m1 = 0, r1 = 0, m2 = 0, r2 = 0;
+  compare(128, 103, m1, r1);
+  compare(256, 205, m2, r2);
+  std::printf("NACA 0012 surface cp vs panel method (1024 panels): 128 points max %.4f rms %.5f; 256 points max %.4f "
+              "rms %.5f\n", m1, r1, m2, r2);
+  EXPECT_LT(m2, 0.5 * m1);
+  EXPECT_LT(r2, 0.5 * r1);
+  EXPECT_LT(m2, 0.03);
+  EXPECT_LT(r2, 0.005);
 }
 
 TEST(FlowNaca, RunCommandHelpAndInputErrors) {

@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "grid_fixtures.hpp"
+#include "segwave/grid/deck.hpp"
 #include "segwave/grid/curve.hpp"
 
 namespace {
@@ -253,4 +255,40 @@ TEST(FlowRun, GeneralGridConditionsAreCheckedAgainstTheSides) {
   const std::string e = err.str();
   EXPECT_NE(e.find("case.toml:3: boundary: segment 1 side East is a matched side"), std::string::npos) << e;
   EXPECT_NE(e.find("no [[boundary]] for fixed segment 2 side East"), std::string::npos) << e;
+}
+
+TEST(FlowRun, PatchTestOnAnIrregularJunctionGrid) {
+  // A pentagon of five segments (irregular junction: ghost corners, one pentagon cell) as
+  // an INMESH deck; every fixed side a body in the stream: the exact perturbation potential
+  // is phi = -U x (no flow at all), which the discretisation reproduces exactly, so vt = 0
+  // and cp = 1 along the body side to round-off.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_flow_pentagon";
+  fs::create_directories(dir);
+  std::ofstream(dir / "pentagon.inp") << grid::format_deck(test::polygon_segments(5, 9));
+  std::ostringstream cs;
+  cs << "[grid]\nfile = \"pentagon.inp\"\n[body]\nsegment = 1\nside = \"north\"\n";
+  for (int s = 1; s <= 5; ++s)
+    for (const char* side : {"east", "north"})
+      cs << "[[boundary]]\nsegment = " << s << "\nside = \"" << side << "\"\ncondition = \"body\"\n";
+  std::ofstream(dir / "case.toml") << cs.str();
+  std::ostringstream out, err;
+  ASSERT_EQ(app::run_segwave({"run", (dir / "case.toml").string(), "--out", (dir / "out").string()}, out, err), 0)
+      << err.str();
+  std::ifstream csv(dir / "out/surface.csv");
+  std::string line;
+  std::getline(csv, line);
+  double max_vt = 0;
+  int n = 0;
+  while (std::getline(csv, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ls(line);
+    double x, y, s, cp, vt;
+    ls >> x >> y >> s >> cp >> vt;
+    max_vt = std::max(max_vt, std::abs(vt));
+    ++n;
+  }
+  EXPECT_EQ(n, 9);
+  EXPECT_LT(max_vt, 1e-9);
+  for (int s = 1; s <= 5; ++s) EXPECT_TRUE(fs::exists(dir / ("out/flow_" + std::to_string(s) + ".vts")));
 }

@@ -10,6 +10,7 @@
 #include "segwave/flow/derived.hpp"
 #include "segwave/flow/laplace.hpp"
 #include "segwave/flow/ogrid.hpp"
+#include "segwave/flow/steady.hpp"
 #include "segwave/grid/coordinates.hpp"
 
 namespace {
@@ -192,4 +193,112 @@ TEST(FlowCut, ReassemblyOnAMovedGridMatchesAFreshSolver) {
   for (std::size_t k = 0; k < a.size(); ++k) diff = std::max(diff, std::abs(a[k] - b[k])), scale = std::max(scale, std::abs(b[k]));
   EXPECT_LT(diff, 1e-12 * scale);
   EXPECT_GT(scale, 0.1);
+}
+
+namespace {
+
+// Annulus 1 < r < R as two rings (inner segment 1, outer segment 2, each self-matched
+// East/West; inner North matched to outer South), log-polar with n points around and the
+// radial index J = j (inner), J = j + m1 - 2 (outer). The cut runs along theta = 0 through
+// both rings: two cut pieces, one per ring's East/West connection.
+TwoSegment two_ring_annulus(int n, int m1, int m2) {
+  auto pt = [&](int I, int J) {
+    const double r = std::exp(2 * pi * J / n);
+    return Point{r * std::cos(2 * pi * I / n), r * std::sin(2 * pi * I / n)};
+  };
+  grid::GridSpec spec;
+  for (int s = 0; s < 2; ++s) {
+    grid::SegmentSpec seg;
+    seg.number = s + 1;
+    seg.il = n + 2;
+    seg.jl = s == 0 ? m1 : m2;
+    seg.side(Side::East) = {0, s + 1, static_cast<int>(Side::West), 0, 0, {}};
+    seg.side(Side::West) = {0, s + 1, static_cast<int>(Side::East), 0, 0, {}};
+    spec.segments.push_back(seg);
+  }
+  for (int i = 0; i < n + 2; ++i) {
+    spec.segments[0].side(Side::South).points.push_back(pt(i, 0));
+    spec.segments[1].side(Side::North).points.push_back(pt(i, m1 - 2 + m2 - 1));
+  }
+  spec.segments[0].side(Side::South).ntyp = spec.segments[1].side(Side::North).ntyp = 1;
+  spec.segments[0].side(Side::North) = {0, 2, static_cast<int>(Side::South), 0, 0, {}};
+  spec.segments[1].side(Side::South) = {0, 1, static_cast<int>(Side::North), 0, 0, {}};
+  TwoSegment t{grid::Linking::build(spec), {}};
+  t.xy.x.resize(static_cast<std::size_t>(t.linking.n_points()));
+  t.xy.y.resize(t.xy.x.size());
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < t.linking.jl(s); ++j)
+      for (int i = 0; i < n + 2; ++i) {
+        const Point p = pt(i, s == 0 ? j : j + m1 - 2);
+        const int g = t.linking.global(s, i, j);
+        t.xy.x[g] = p.x, t.xy.y[g] = p.y;
+      }
+  return t;
+}
+
+}  // namespace
+
+TEST(FlowCut, CutCrossingTwoSegmentsIsSecondOrderAndDrivesTheSteadySolver) {
+  const double gamma = -2 * pi;
+  auto errors = [&](int n) {
+    const TwoSegment t = two_ring_annulus(n, n / 8 + 1, n / 8 + 2);
+    const grid::Linking& L = t.linking;
+    auto sides = flow::all_neumann(L);
+    sides[1][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+    flow::LaplaceSolver solver(L, sides, {flow::WakeCut{0, Side::East}, flow::WakeCut{1, Side::East}});
+    solver.assemble(t.xy);
+    std::vector<int> cut(solver.cut_points(0));
+    cut.insert(cut.end(), solver.cut_points(1).begin(), solver.cut_points(1).end());
+    auto th_point = [&](int g) {
+      const double th = theta_of(t.xy.x[g], t.xy.y[g]);
+      return (std::find(cut.begin(), cut.end(), g) != cut.end() || th > 2 * pi - 1e-9) ? 0.0 : th;
+    };
+    auto exact = [&](double x, double y, double th) { return x / (x * x + y * y) + gamma * th / (2 * pi); };
+    flow::LaplaceData d;
+    d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side == Side::South ? -e.nx : 0.0; };
+    d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
+    for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = exact(t.xy.x[g], t.xy.y[g], th_point(g));
+    d.jumps = {std::vector<double>(solver.cut_points(0).size(), gamma),
+               std::vector<double>(solver.cut_points(1).size(), gamma)};
+    const auto phi = solver.solve(d);
+    const auto grad = flow::point_gradient(solver, t.xy, phi, d.jumps);
+    PhiGradErrors e;
+    for (int g = 0; g < L.n_points(); ++g) {
+      const double x = t.xy.x[g], y = t.xy.y[g], r2 = x * x + y * y;
+      e.phi = std::max(e.phi, std::abs(phi[g] - exact(x, y, th_point(g))));
+      const double ex = (y * y - x * x) / (r2 * r2) - gamma * y / (2 * pi * r2);
+      const double ey = -2 * x * y / (r2 * r2) + gamma * x / (2 * pi * r2);
+      e.grad = std::max(e.grad, std::hypot(grad.x[g] - ex, grad.y[g] - ey));
+    }
+    return e;
+  };
+  const PhiGradErrors e1 = errors(32), e2 = errors(64), e3 = errors(128);
+  const double p = std::log2(e2.phi / e3.phi), g = std::log2(e2.grad / e3.grad);
+  std::printf("cut across two rings: phi errors %.3e %.3e %.3e (order %.3f); grad %.3e %.3e %.3e (order %.3f)\n", e1.phi,
+              e2.phi, e3.phi, p, e1.grad, e2.grad, e3.grad, g);
+  EXPECT_NEAR(p, 2.0, 0.2);
+  EXPECT_NEAR(g, 2.0, 0.3);
+
+  // The steady solver with the cut continued through the outer ring: imposed circulation,
+  // vortex far field; C_L = -2 Gamma / (U chord) = 2 pi with chord = 2 a = 2.
+  const TwoSegment t = two_ring_annulus(128, 17, 18);
+  flow::SteadyCase sc;
+  sc.sides.resize(2);
+  sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
+  sc.sides[1][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
+  sc.cut = flow::WakeCut{0, Side::East};
+  sc.cut_continuations = {flow::WakeCut{1, Side::East}};
+  sc.kutta = false;
+  sc.circulation = gamma;
+  sc.chord = 2.0;
+  sc.sharp_trailing_edge = false;
+  flow::SteadySolver steady(t.linking, sc);
+  const flow::SteadyResult r = steady.solve(t.xy);
+  std::printf("two-ring steady: CL %.6f (Kutta-Joukowski %.6f), surface circulation %.6f\n", r.lift_coefficient,
+              r.kutta_joukowski_lift, r.surface_circulation);
+  EXPECT_NEAR(r.kutta_joukowski_lift, 2 * pi, 1e-12);
+  // Far field at R = e^(2 pi 33/128) = 5.06 a: the doublet missing from phi = Gamma theta / 2 pi
+  // lowers the surface speed's uniform-stream part by about (a/R)^2 = 3.9 %, and the lift with it.
+  EXPECT_NEAR(r.lift_coefficient, 2 * pi * (1 - 1 / (5.06 * 5.06)), 0.01 * 2 * pi);
+  EXPECT_NEAR(r.surface_circulation, gamma, 1e-2);
 }

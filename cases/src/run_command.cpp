@@ -412,7 +412,8 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
       auto& cp = b.scalars["cp"];
       auto& vel = b.vectors["velocity"];
       std::vector<std::vector<double>> jumps;
-      if (c.has_cut) jumps = {std::vector<double>(solver.laplace().cut_points(0).size(), r.jump)};
+      for (std::size_t k = 0; k < solver.laplace().cuts().size(); ++k)
+        jumps.push_back(std::vector<double>(solver.laplace().cut_points(static_cast<int>(k)).size(), r.jump));
       grid::segment_coordinates(L, og.xy, s, b.x, b.y);  // ghost corners completed as parallelograms
       for (int jj = 0; jj < b.nj; ++jj)
         for (int ii = 0; ii < b.ni; ++ii) {

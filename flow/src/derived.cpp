@@ -43,7 +43,10 @@ double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
   for (std::size_t c = 0; c < solver.cuts().size() && c < jumps.size(); ++c) {
     const WakeCut& cut = solver.cuts()[c];
     if (cut.segment != s || jumps[c].empty()) continue;
-    if (depth_from(L, s, cut.side, i, j) <= 1) v += jumps[c][along(cut.side, i, j)];
+    if (depth_from(L, s, cut.side, i, j) <= 1) {
+      v += jumps[c][along(cut.side, i, j)];
+      break;  // a local point is shifted once (chained cuts share end points, with equal jumps)
+    }
   }
   return v;
 }

@@ -24,8 +24,10 @@ SideConditions conditions_of(const grid::Linking& L, const SideBcs& sides) {
 }
 
 std::vector<WakeCut> cuts_of(const SteadyCase& p) {
-  if (p.cut) return {*p.cut};
-  return {};
+  std::vector<WakeCut> c;
+  if (p.cut) c.push_back(*p.cut);
+  c.insert(c.end(), p.cut_continuations.begin(), p.cut_continuations.end());
+  return c;
 }
 
 }  // namespace
@@ -33,6 +35,7 @@ std::vector<WakeCut> cuts_of(const SteadyCase& p) {
 SteadySolver::SteadySolver(const grid::Linking& linking, SteadyCase problem)
     : case_(std::move(problem)), laplace_(linking, conditions_of(linking, case_.sides), cuts_of(case_)) {
   SEGWAVE_REQUIRE(!case_.kutta || case_.cut, "flow: the Kutta condition needs a wake cut");
+  SEGWAVE_REQUIRE(case_.cut || case_.cut_continuations.empty(), "flow: cut continuations without a cut");
   SEGWAVE_REQUIRE(!case_.kutta || case_.body_segment >= 0, "flow: the Kutta condition needs a body");
   SEGWAVE_REQUIRE(case_.body_segment < linking.n_segments(), "flow: body on segment " << case_.body_segment + 1
                                                                  << " of " << linking.n_segments());
@@ -71,12 +74,15 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   const bool has_cut = case_.cut.has_value();
   double theta_cut = 0.0;
   int cut_far = -1;
+  const int n_cuts = static_cast<int>(laplace_.cuts().size());
   if (has_cut) {
-    const auto& cp = laplace_.cut_points(0);
-    d0.jumps = {std::vector<double>(cp.size(), 0.0)};
-    d1.jumps = {std::vector<double>(cp.size(), 1.0)};
-    for (int g : {cp.front(), cp.back()})
-      if (laplace_.is_dirichlet(g)) cut_far = g;
+    for (int c = 0; c < n_cuts; ++c) {
+      const auto& cp = laplace_.cut_points(c);
+      d0.jumps.push_back(std::vector<double>(cp.size(), 0.0));
+      d1.jumps.push_back(std::vector<double>(cp.size(), 1.0));
+      for (int g : {cp.front(), cp.back()})
+        if (laplace_.is_dirichlet(g)) cut_far = g;
+    }
     if (cut_far >= 0)
       theta_cut = std::atan2(xy.y[cut_far] - case_.vortex_centre.y, xy.x[cut_far] - case_.vortex_centre.x);
   }
@@ -122,7 +128,8 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   if (has_cut)
     for (int g = 0; g < np; ++g) r.phi[g] += J * sol[1][g];
   std::vector<std::vector<double>> jumps;
-  if (has_cut) jumps = {std::vector<double>(laplace_.cut_points(0).size(), J)};
+  if (has_cut)
+    for (int c = 0; c < n_cuts; ++c) jumps.push_back(std::vector<double>(laplace_.cut_points(c).size(), J));
   r.circulation = J * sense;
   if (has_body) {
     r.surface =

@@ -34,7 +34,11 @@ struct SteadyCase {
   int body_segment = 0;      ///< the body is this fixed side (a closed loop for a lifting body); -1: none
                              ///< (no surface, forces or Kutta condition; vortex sense +1)
   grid::Side body_side = grid::Side::South;
-  std::optional<WakeCut> cut;  ///< from the trailing edge (point 0 of the body) to the far field
+  std::optional<WakeCut> cut;  ///< from the trailing edge (point 0 of the body) towards the far field
+  /// Further cuts continuing `cut` across other connections to the far field (a cut line
+  /// crossing several segments); each carries the same jump J (steady). Consecutive pieces
+  /// share their end points, whose jumps must agree.
+  std::vector<WakeCut> cut_continuations;
   bool kutta = true;           ///< else the circulation below is imposed
   double circulation = 0.0;    ///< counter-clockwise, used when !kutta
   grid::Point vortex_centre{0.0, 0.0};

@@ -164,3 +164,90 @@ TEST(FlowCylinderSteady, ImposedCirculationWithVortexFarField) {
   EXPECT_LT(std::abs(r.drag_coefficient), 1e-3);
   EXPECT_LT(vt_error, 5e-3);
 }
+
+namespace {
+
+// The conformal O-grid of a section (the image of a log-polar grid about the circle, square
+// cells, ratio e^(2 pi / n) between rings) as one self-matched segment or as two segments
+// (upper and lower half, joined at the leading-edge ray and, through the cut, at the
+// trailing edge). Both describe the same grid points, cells and conditions.
+struct SectionGrid {
+  grid::Linking linking;
+  grid::Coordinates xy;
+};
+SectionGrid conformal_o_grid(const grid::ConformalSection& sec, double alpha_deg, int n, int m, bool two_segments) {
+  const cplx rot = std::polar(1.0, -alpha_deg * pi / 180.0);
+  auto P = [&](int I, int J) {
+    const cplx zeta = sec.centre + sec.radius() * std::exp(2 * pi * J / n) *
+                                       std::polar(1.0, sec.trailing_edge_theta() + 2 * pi * I / n);
+    const cplx z = rot * sec.map(zeta);
+    return Point{z.real(), z.imag()};
+  };
+  grid::GridSpec spec;
+  const int ns = two_segments ? 2 : 1, h = n / ns;
+  for (int s = 0; s < ns; ++s) {
+    grid::SegmentSpec seg;
+    seg.number = s + 1;
+    seg.il = h + 2;
+    seg.jl = m;
+    for (int i = 0; i < seg.il; ++i) {
+      seg.side(Side::South).points.push_back(P(s * h + i, 0));
+      seg.side(Side::North).points.push_back(P(s * h + i, m - 1));
+    }
+    seg.side(Side::South).ntyp = seg.side(Side::North).ntyp = 1;
+    const int partner = two_segments ? 2 - s : 1;
+    seg.side(Side::East) = {0, partner, static_cast<int>(Side::West), 0, 0, {}};
+    seg.side(Side::West) = {0, partner, static_cast<int>(Side::East), 0, 0, {}};
+    spec.segments.push_back(seg);
+  }
+  SectionGrid g{grid::Linking::build(spec), {}};
+  g.xy.x.resize(static_cast<std::size_t>(g.linking.n_points()));
+  g.xy.y.resize(g.xy.x.size());
+  for (int s = 0; s < ns; ++s)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < h + 2; ++i) {
+        const Point p = P(s * h + i, j);
+        const int k = g.linking.global(s, i, j);
+        g.xy.x[k] = p.x, g.xy.y[k] = p.y;
+      }
+  return g;
+}
+
+flow::SteadyResult section_flow(const SectionGrid& g, bool two_segments, double chord) {
+  flow::SteadyCase sc;
+  const int ns = two_segments ? 2 : 1;
+  sc.sides.resize(static_cast<std::size_t>(ns));
+  for (int s = 0; s < ns; ++s) {
+    sc.sides[s][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
+    sc.sides[s][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
+  }
+  sc.body_segment = 0;
+  if (two_segments) sc.body_continuations = {flow::BodySide{1, Side::South}};
+  sc.cut = flow::WakeCut{ns - 1, Side::East};  // the connection through the trailing edge
+  sc.chord = chord;
+  flow::SteadySolver solver(g.linking, sc);
+  return solver.solve(g.xy);
+}
+
+}  // namespace
+
+TEST(FlowFoilTopology, TwoSegmentRingGivesTheOneSegmentSolution) {
+  // Cambered Joukowski section at 5 degrees on its conformal O-grid (n = 128 around, 100
+  // rings: far field at e^(2 pi 99/128) a = 128 a, about 31 chords), described as one
+  // segment and as two: a body loop over two sides, the cut on a connection between
+  // different segments. The discrete problem is the same, so the answers agree to
+  // round-off, and both match the exact lift.
+  const auto sec = grid::joukowski(0.1, 0.1);
+  const double chord = flow::conformal_chord(sec), alpha = 5.0;
+  const SectionGrid g1 = conformal_o_grid(sec, alpha, 128, 100, false), g2 = conformal_o_grid(sec, alpha, 128, 100, true);
+  const flow::SteadyResult r1 = section_flow(g1, false, chord), r2 = section_flow(g2, true, chord);
+  const double exact = 8 * pi * sec.radius() / chord * std::sin(alpha * pi / 180 - sec.trailing_edge_theta());
+  std::printf("conformal O-grid, Joukowski 0.1/0.1 at 5 deg: CL %.8f (1 segment), %.8f (2 segments), exact %.5f; "
+              "Gamma %.8f, %.8f; body points %zu, %zu\n",
+              r1.lift_coefficient, r2.lift_coefficient, exact, r1.circulation, r2.circulation, r1.surface.points.size(),
+              r2.surface.points.size());
+  EXPECT_EQ(r1.surface.points.size(), r2.surface.points.size());
+  EXPECT_NEAR(r2.lift_coefficient, r1.lift_coefficient, 1e-9);
+  EXPECT_NEAR(r2.circulation, r1.circulation, 1e-9);
+  EXPECT_NEAR(r1.lift_coefficient, exact, 0.005 * exact);
+}

@@ -1,6 +1,7 @@
 // Velocities, surface pressure, forces and circulation from a potential solution.
 #include "segwave/flow/derived.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "segwave/grid/error.hpp"
@@ -95,28 +96,51 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
 BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
                          const std::vector<std::vector<double>>& jumps, int segment, Side side, double U,
                          bool sharp_edge) {
+  return body_surface(solver, xy, phi, jumps, std::vector<BodySide>{{segment, side}}, U, sharp_edge);
+}
+
+BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
+                         const std::vector<std::vector<double>>& jumps, const std::vector<BodySide>& pieces, double U,
+                         bool sharp_edge) {
   const Linking& L = solver.linking();
   BodySurface b;
-  const int il = L.il(segment), jl = L.jl(segment);
-  const int n = (side == Side::East || side == Side::West) ? jl : il;
+  SEGWAVE_REQUIRE(!pieces.empty(), "flow: a body needs at least one side");
   std::vector<grid::LocalPoint> loc;
-  for (int k = 0; k < n; ++k) {
-    const grid::LocalPoint p = grid::side_local(segment, il, jl, side, k, 0);
-    const int g = L.global(p.segment, p.i, p.j);
-    loc.push_back(p);
-    b.points.push_back(g);
-    if (k > 0 && g == b.points.front()) {
-      b.closed = true;
-      break;
+  for (std::size_t piece = 0; piece < pieces.size() && !b.closed; ++piece) {
+    const int segment = pieces[piece].segment;
+    const Side side = pieces[piece].side;
+    SEGWAVE_REQUIRE(segment >= 0 && segment < L.n_segments(), "flow: body on segment " << segment + 1 << " of "
+                                                                                       << L.n_segments());
+    const int il = L.il(segment), jl = L.jl(segment);
+    const int n = (side == Side::East || side == Side::West) ? jl : il;
+    for (int k = 0; k < n; ++k) {
+      const grid::LocalPoint p = grid::side_local(segment, il, jl, side, k, 0);
+      const int g = L.global(p.segment, p.i, p.j);
+      if (piece > 0 && k == 0) {
+        // The next piece starts where it overlaps the previous one: drop the overlap.
+        const auto it = std::find(b.points.begin() + 1, b.points.end(), g);
+        SEGWAVE_REQUIRE(it != b.points.end(), "flow: body side " << piece + 1 << " (segment " << segment + 1 << ", "
+                                                                 << grid::side_name(side)
+                                                                 << ") does not continue the previous one");
+        const auto keep = static_cast<std::size_t>(it - b.points.begin());
+        b.points.resize(keep);
+        loc.resize(keep);
+      }
+      loc.push_back(p);
+      b.points.push_back(g);
+      if (b.points.size() > 1 && g == b.points.front()) {
+        b.closed = true;
+        break;
+      }
     }
   }
   const int N = static_cast<int>(b.points.size()) - 1;
-  SEGWAVE_REQUIRE(N >= 3, "flow: body on segment " << segment + 1 << " side " << grid::side_name(side)
-                                                   << " has fewer than 4 points");
+  SEGWAVE_REQUIRE(N >= 3, "flow: body on segment " << pieces[0].segment + 1 << " side "
+                                                   << grid::side_name(pieces[0].side) << " has fewer than 4 points");
   for (int k = 0; k <= N; ++k) {
     b.x.push_back(xy.x[b.points[k]]);
     b.y.push_back(xy.y[b.points[k]]);
-    b.phi.push_back(local_value(solver, phi, jumps, segment, loc[k].i, loc[k].j));
+    b.phi.push_back(local_value(solver, phi, jumps, loc[k].segment, loc[k].i, loc[k].j));
   }
   b.s.assign(static_cast<std::size_t>(N + 1), 0.0);
   for (int k = 1; k <= N; ++k) b.s[k] = b.s[k - 1] + std::hypot(b.x[k] - b.x[k - 1], b.y[k] - b.y[k - 1]);

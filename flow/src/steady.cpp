@@ -56,7 +56,9 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   // Body orientation (the sense of increasing k) for the vortex far field.
   const std::vector<double> zero(static_cast<std::size_t>(np), 0.0);
   const bool has_body = case_.body_segment >= 0;
-  const double sense = has_body ? body_surface(laplace_, xy, zero, {}, case_.body_segment, case_.body_side, U,
+  std::vector<BodySide> body_pieces{{case_.body_segment, case_.body_side}};
+  body_pieces.insert(body_pieces.end(), case_.body_continuations.begin(), case_.body_continuations.end());
+  const double sense = has_body ? body_surface(laplace_, xy, zero, {}, body_pieces, U,
                                                case_.sharp_trailing_edge)
                                       .orientation
                                 : 1.0;
@@ -111,9 +113,9 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   double J = 0.0;
   if (has_cut) {
     if (case_.kutta) {
-      const BodySurface b0 = body_surface(laplace_, xy, sol[0], d0.jumps, case_.body_segment, case_.body_side, U,
+      const BodySurface b0 = body_surface(laplace_, xy, sol[0], d0.jumps, body_pieces, U,
                                           case_.sharp_trailing_edge);
-      const BodySurface b1 = body_surface(laplace_, xy, sol[1], d1.jumps, case_.body_segment, case_.body_side, 0.0,
+      const BodySurface b1 = body_surface(laplace_, xy, sol[1], d1.jumps, body_pieces, 0.0,
                                           case_.sharp_trailing_edge);
       const int N = static_cast<int>(b0.points.size()) - 1;
       const double a = b0.vt[1] + b0.vt[N - 1], b = b1.vt[1] + b1.vt[N - 1];
@@ -133,7 +135,7 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   r.circulation = J * sense;
   if (has_body) {
     r.surface =
-        body_surface(laplace_, xy, r.phi, jumps, case_.body_segment, case_.body_side, U, case_.sharp_trailing_edge);
+        body_surface(laplace_, xy, r.phi, jumps, body_pieces, U, case_.sharp_trailing_edge);
     const Forces f = pressure_forces(r.surface, case_.chord);
     r.lift_coefficient = f.cy;
     r.drag_coefficient = f.cx;

@@ -39,6 +39,16 @@ struct BodySurface {
 BodySurface body_surface(const LaplaceSolver& solver, const grid::Coordinates& xy, const std::vector<double>& phi,
                          const std::vector<std::vector<double>>& jumps, int segment, grid::Side side, double U,
                          bool sharp_edge);
+/// A body along several fixed sides in order (e.g. the upper and the lower half of an
+/// O-ring of two segments): each piece continues where it overlaps the previous one (its
+/// first point must be on the previous piece), and the loop stops where point 0 recurs.
+struct BodySide {
+  int segment = 0;  ///< 0-based
+  grid::Side side = grid::Side::South;
+};
+BodySurface body_surface(const LaplaceSolver& solver, const grid::Coordinates& xy, const std::vector<double>& phi,
+                         const std::vector<std::vector<double>>& jumps, const std::vector<BodySide>& pieces, double U,
+                         bool sharp_edge);
 
 /// Force coefficients from the pressure on the body polygon (trapezoidal cp on each edge):
 /// C_F = -(1 / chord) sum cp n ds, n out of the body. Stream in +x: drag = x, lift = y.

@@ -34,6 +34,7 @@ struct SteadyCase {
   int body_segment = 0;      ///< the body is this fixed side (a closed loop for a lifting body); -1: none
                              ///< (no surface, forces or Kutta condition; vortex sense +1)
   grid::Side body_side = grid::Side::South;
+  std::vector<BodySide> body_continuations;  ///< further sides continuing the body loop (body_surface)
   std::optional<WakeCut> cut;  ///< from the trailing edge (point 0 of the body) towards the far field
   /// Further cuts continuing `cut` across other connections to the far field (a cut line
   /// crossing several segments); each carries the same jump J (steady). Consecutive pieces

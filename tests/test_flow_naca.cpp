@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -15,6 +16,7 @@
 #include "commands.hpp"
 #include "grid_fixtures.hpp"
 #include "segwave/grid/deck.hpp"
+#include "segwave/flow/ogrid.hpp"
 #include "segwave/grid/curve.hpp"
 
 namespace {
@@ -291,4 +293,63 @@ TEST(FlowRun, PatchTestOnAnIrregularJunctionGrid) {
   EXPECT_EQ(n, 9);
   EXPECT_LT(max_vt, 1e-9);
   for (int s = 1; s <= 5; ++s) EXPECT_TRUE(fs::exists(dir / ("out/flow_" + std::to_string(s) + ".vts")));
+}
+
+TEST(FlowRun, LiftingBodyOverTwoSegmentsFromADeck) {
+  // A Joukowski O-grid (64 points around, 14 rings to r = 3.6 a) as one self-matched
+  // segment and as two (upper / lower half), written as INMESH decks and run through
+  // `segwave run` with [body] continue and the cut on the trailing-edge connection. The
+  // generator reaches the same grid for both topologies, so the lift agrees.
+  namespace fs = std::filesystem;
+  using cplx = std::complex<double>;
+  const auto sec = grid::joukowski(0.1, 0.1);
+  const int n = 64, m = 14;
+  auto P = [&](int I, int J) {
+    const double r = J == 0 ? sec.radius() : sec.radius() * std::exp(2 * pi * J / n);
+    const cplx z = std::polar(1.0, -5 * pi / 180) *
+                   sec.map(sec.centre + r * std::polar(1.0, sec.trailing_edge_theta() + 2 * pi * I / n));
+    return grid::Point{z.real(), z.imag()};
+  };
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_flow_two_segment_foil";
+  fs::create_directories(dir);
+  double cl[2] = {0, 0};
+  for (int ns : {1, 2}) {
+    grid::GridSpec spec;
+    const int h = n / ns;
+    for (int s = 0; s < ns; ++s) {
+      grid::SegmentSpec seg;
+      seg.number = s + 1;
+      seg.il = h + 2;
+      seg.jl = m;
+      for (int i = 0; i < seg.il; ++i) {
+        seg.side(grid::Side::South).points.push_back(P(s * h + i, 0));
+        seg.side(grid::Side::North).points.push_back(P(s * h + i, m - 1));
+      }
+      seg.side(grid::Side::South).ntyp = seg.side(grid::Side::North).ntyp = 1;
+      const int partner = ns == 2 ? 2 - s : 1;
+      seg.side(grid::Side::East) = {0, partner, static_cast<int>(grid::Side::West), 0, 0, {}};
+      seg.side(grid::Side::West) = {0, partner, static_cast<int>(grid::Side::East), 0, 0, {}};
+      spec.segments.push_back(seg);
+    }
+    const std::string stem = "foil" + std::to_string(ns);
+    std::ofstream(dir / (stem + ".inp")) << grid::format_deck(spec);
+    std::ostringstream cs;
+    cs << "[grid]\nfile = \"" << stem << ".inp\"\n[body]\nsegment = 1\nside = \"south\"\nchord = "
+       << flow::conformal_chord(sec) << "\n";
+    if (ns == 2) cs << "continue = [[2, \"south\"]]\n";
+    for (int s = 1; s <= ns; ++s)
+      cs << "[[boundary]]\nsegment = " << s << "\nside = \"south\"\ncondition = \"body\"\n[[boundary]]\nsegment = " << s
+         << "\nside = \"north\"\ncondition = \"vortex\"\n";
+    cs << "[wake]\nsegment = " << ns << "\nside = \"east\"\nkutta = true\nvortex_centre = [0.0, 0.0]\n";
+    std::ofstream(dir / (stem + ".toml")) << cs.str();
+    std::ostringstream out, err;
+    ASSERT_EQ(app::run_segwave({"run", (dir / (stem + ".toml")).string(), "--out", (dir / stem).string()}, out, err), 0)
+        << err.str();
+    nlohmann::json j;
+    std::ifstream(dir / stem / "summary.json") >> j;
+    cl[ns - 1] = j["lift_coefficient"].get<double>();
+  }
+  std::printf("two-segment foil from decks: CL %.9f (1 segment), %.9f (2 segments)\n", cl[0], cl[1]);
+  EXPECT_NEAR(cl[1], cl[0], 1e-6);
+  EXPECT_GT(cl[0], 1.0);  // exact unbounded 1.218; the far field at 3.6 a confines the flow
 }

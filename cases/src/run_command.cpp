@@ -65,6 +65,8 @@ struct FlowCase {
   Point vortex_centre{0.0, 0.0};
   bool vortex_centre_given = false;
   std::vector<BoundaryEntry> boundaries;
+  std::vector<std::pair<int, Side>> body_more;  // further body sides (1-based segments)
+  std::vector<std::pair<int, Side>> cut_more;   // cut continuations
   bool has_cut = false;
   int cut_segment = 1;  // 1-based
   Side cut_side = Side::East;
@@ -117,6 +119,28 @@ std::optional<Side> side_named(std::string s) {
   return std::nullopt;
 }
 
+// [[segment, "side"], ...]
+std::vector<std::pair<int, Side>> side_list(const toml::node* n, const std::string& where, Reader& r) {
+  std::vector<std::pair<int, Side>> out;
+  const toml::array* a = n ? n->as_array() : nullptr;
+  if (!a) {
+    if (n) r.add(n, where + ": expected a list of [segment, \"side\"] pairs");
+    return out;
+  }
+  for (const auto& e : *a) {
+    const toml::array* pair = e.as_array();
+    std::optional<Side> side;
+    if (pair && pair->size() == 2 && (*pair)[0].value<int64_t>() && (*pair)[1].value<std::string>())
+      side = side_named(*(*pair)[1].value<std::string>());
+    if (!side) {
+      r.add(&e, where + ": expected [segment, \"side\"]");
+      continue;
+    }
+    out.emplace_back(static_cast<int>(*(*pair)[0].value<int64_t>()), *side);
+  }
+  return out;
+}
+
 FlowCase read_case(const fs::path& file) {
   Reader r{file.string(), {}};
   toml::table root;
@@ -151,7 +175,8 @@ FlowCase read_case(const fs::path& file) {
   }
   if (auto* t = root["body"].as_table()) {
     if (general) {
-      r.unknown_keys(*t, {"segment", "side", "chord", "sharp_trailing_edge"}, "[body] (general grid)");
+      r.unknown_keys(*t, {"segment", "side", "chord", "sharp_trailing_edge", "continue"}, "[body] (general grid)");
+      c.body_more = side_list(t->get("continue"), "body.continue", r);
       std::string side_s = "south";
       r.get(*t, "segment", c.body_segment, "body");
       r.get(*t, "side", side_s, "body");
@@ -235,7 +260,9 @@ FlowCase read_case(const fs::path& file) {
                            " (every fixed side needs an explicit condition)");
     }
   if (auto* t = root["wake"].as_table()) {
-    r.unknown_keys(*t, {"segment", "side", "kutta", "circulation", "vortex_centre"}, "[wake]");
+    r.unknown_keys(*t, {"segment", "side", "kutta", "circulation", "vortex_centre", "continue"}, "[wake]");
+    c.cut_more = side_list(t->get("continue"), "wake.continue", r);
+    if (!general && !c.cut_more.empty()) r.add(t->get("continue"), "wake.continue: only with a [grid] file");
     std::string side_s = "east";
     r.get(*t, "segment", c.cut_segment, "wake");
     r.get(*t, "side", side_s, "wake");
@@ -291,6 +318,12 @@ void check_against_grid(const FlowCase& c, const grid::GridSpec& spec, const std
     problems.push_back(source + ": wake: " + label(c.cut_segment, c.cut_side) + " is not a matched side of the grid");
   if (c.has_body && (c.body_segment < 1 || c.body_segment > n || !spec.segment(c.body_segment).side(c.body_side).fixed()))
     problems.push_back(source + ": body: " + label(c.body_segment, c.body_side) + " is not a fixed side of the grid");
+  for (const auto& [seg, side] : c.cut_more)
+    if (seg < 1 || seg > n || spec.segment(seg).side(side).fixed())
+      problems.push_back(source + ": wake.continue: " + label(seg, side) + " is not a matched side of the grid");
+  for (const auto& [seg, side] : c.body_more)
+    if (seg < 1 || seg > n || !spec.segment(seg).side(side).fixed())
+      problems.push_back(source + ": body.continue: " + label(seg, side) + " is not a fixed side of the grid");
   if (!problems.empty()) throw InputError(source, problems);
 }
 
@@ -356,6 +389,8 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   sc.chord = chord;
   sc.body_segment = c.has_body ? c.body_segment - 1 : -1;
   sc.body_side = c.body_side;
+  for (const auto& [seg, side] : c.body_more) sc.body_continuations.push_back({seg - 1, side});
+  for (const auto& [seg, side] : c.cut_more) sc.cut_continuations.push_back({seg - 1, side});
   sc.sharp_trailing_edge = general ? c.sharp : c.section != "circle";
   const auto t2 = clock::now();
   flow::SteadySolver solver(og.linking, sc);  // topology and symbolic analysis

@@ -198,3 +198,37 @@ TEST_P(FlowCylinder, SurfaceVelocityConvergesAtSecondOrder) {
 }
 
 INSTANTIATE_TEST_SUITE_P(WithAndWithoutCirculation, FlowCylinder, ::testing::Values(0.0, -2 * pi));
+
+TEST(FlowLaplace, CartesianCellsGiveTheNinePointStencil) {
+  // 3 x 3 unit-spacing grid, Dirichlet on all sides, no source: the Q1 flux form is the
+  // stencil (8 u_c - sum of the 8 neighbours) / 3 = 0, so u_c is the mean of all eight
+  // boundary values (the 5-point stencil would give the mean of the four edge ones).
+  const double v[3][3] = {{1.0, 2.0, 4.0}, {8.0, 0.0, 16.0}, {32.0, 64.0, 128.0}};  // v[j][i]
+  grid::GridSpec spec;
+  grid::SegmentSpec seg;
+  seg.number = 1;
+  seg.il = seg.jl = 3;
+  for (int k = 0; k < 3; ++k) {
+    seg.side(Side::South).points.push_back({double(k), 0.0});
+    seg.side(Side::North).points.push_back({double(k), 2.0});
+    seg.side(Side::West).points.push_back({0.0, double(k)});
+    seg.side(Side::East).points.push_back({2.0, double(k)});
+  }
+  for (auto& s : seg.sides) s.ntyp = 2;
+  spec.segments.push_back(seg);
+  const grid::Linking L = grid::Linking::build(spec);
+  grid::Coordinates xy = grid::initial_coordinates(spec, L);
+  flow::SideConditions sides = flow::all_neumann(L);
+  sides[0].fill(flow::BcType::Dirichlet);
+  flow::LaplaceSolver solver(L, sides);
+  solver.assemble(xy);
+  ASSERT_EQ(solver.n_unknowns(), 1);
+  flow::LaplaceData d;
+  d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
+  double sum = 0;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i)
+      if (i != 1 || j != 1) d.dirichlet[L.global(0, i, j)] = v[j][i], sum += v[j][i];
+  const auto phi = solver.solve(d);
+  EXPECT_NEAR(phi[L.global(0, 1, 1)], sum / 8, 1e-13);
+}

@@ -24,8 +24,10 @@ SideConditions conditions_of(const grid::Linking& L, const SideBcs& sides) {
 }
 
 std::vector<WakeCut> cuts_of(const SteadyCase& p) {
-  if (p.cut) return {*p.cut};
-  return {};
+  std::vector<WakeCut> c;
+  if (p.cut) c.push_back(*p.cut);
+  c.insert(c.end(), p.cut_continuations.begin(), p.cut_continuations.end());
+  return c;
 }
 
 }  // namespace
@@ -33,6 +35,10 @@ std::vector<WakeCut> cuts_of(const SteadyCase& p) {
 SteadySolver::SteadySolver(const grid::Linking& linking, SteadyCase problem)
     : case_(std::move(problem)), laplace_(linking, conditions_of(linking, case_.sides), cuts_of(case_)) {
   SEGWAVE_REQUIRE(!case_.kutta || case_.cut, "flow: the Kutta condition needs a wake cut");
+  SEGWAVE_REQUIRE(case_.cut || case_.cut_continuations.empty(), "flow: cut continuations without a cut");
+  SEGWAVE_REQUIRE(!case_.kutta || case_.body_segment >= 0, "flow: the Kutta condition needs a body");
+  SEGWAVE_REQUIRE(case_.body_segment < linking.n_segments(), "flow: body on segment " << case_.body_segment + 1
+                                                                 << " of " << linking.n_segments());
   SEGWAVE_REQUIRE(case_.U != 0.0, "flow: the stream speed U must not be 0");
 }
 
@@ -49,9 +55,13 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
 
   // Body orientation (the sense of increasing k) for the vortex far field.
   const std::vector<double> zero(static_cast<std::size_t>(np), 0.0);
-  const BodySurface shape = body_surface(laplace_, xy, zero, {}, case_.body_segment, case_.body_side, U,
-                                         case_.sharp_trailing_edge);
-  const double sense = shape.orientation;
+  const bool has_body = case_.body_segment >= 0;
+  std::vector<BodySide> body_pieces{{case_.body_segment, case_.body_side}};
+  body_pieces.insert(body_pieces.end(), case_.body_continuations.begin(), case_.body_continuations.end());
+  const double sense = has_body ? body_surface(laplace_, xy, zero, {}, body_pieces, U,
+                                               case_.sharp_trailing_edge)
+                                      .orientation
+                                : 1.0;
 
   // Right-hand sides: phi_0 (U, no jump) and phi_1 (unit jump, U = 0).
   LaplaceData d0, d1;
@@ -66,12 +76,15 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   const bool has_cut = case_.cut.has_value();
   double theta_cut = 0.0;
   int cut_far = -1;
+  const int n_cuts = static_cast<int>(laplace_.cuts().size());
   if (has_cut) {
-    const auto& cp = laplace_.cut_points(0);
-    d0.jumps = {std::vector<double>(cp.size(), 0.0)};
-    d1.jumps = {std::vector<double>(cp.size(), 1.0)};
-    for (int g : {cp.front(), cp.back()})
-      if (laplace_.is_dirichlet(g)) cut_far = g;
+    for (int c = 0; c < n_cuts; ++c) {
+      const auto& cp = laplace_.cut_points(c);
+      d0.jumps.push_back(std::vector<double>(cp.size(), 0.0));
+      d1.jumps.push_back(std::vector<double>(cp.size(), 1.0));
+      for (int g : {cp.front(), cp.back()})
+        if (laplace_.is_dirichlet(g)) cut_far = g;
+    }
     if (cut_far >= 0)
       theta_cut = std::atan2(xy.y[cut_far] - case_.vortex_centre.y, xy.x[cut_far] - case_.vortex_centre.x);
   }
@@ -100,9 +113,9 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   double J = 0.0;
   if (has_cut) {
     if (case_.kutta) {
-      const BodySurface b0 = body_surface(laplace_, xy, sol[0], d0.jumps, case_.body_segment, case_.body_side, U,
+      const BodySurface b0 = body_surface(laplace_, xy, sol[0], d0.jumps, body_pieces, U,
                                           case_.sharp_trailing_edge);
-      const BodySurface b1 = body_surface(laplace_, xy, sol[1], d1.jumps, case_.body_segment, case_.body_side, 0.0,
+      const BodySurface b1 = body_surface(laplace_, xy, sol[1], d1.jumps, body_pieces, 0.0,
                                           case_.sharp_trailing_edge);
       const int N = static_cast<int>(b0.points.size()) - 1;
       const double a = b0.vt[1] + b0.vt[N - 1], b = b1.vt[1] + b1.vt[N - 1];
@@ -117,13 +130,17 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   if (has_cut)
     for (int g = 0; g < np; ++g) r.phi[g] += J * sol[1][g];
   std::vector<std::vector<double>> jumps;
-  if (has_cut) jumps = {std::vector<double>(laplace_.cut_points(0).size(), J)};
+  if (has_cut)
+    for (int c = 0; c < n_cuts; ++c) jumps.push_back(std::vector<double>(laplace_.cut_points(c).size(), J));
   r.circulation = J * sense;
-  r.surface = body_surface(laplace_, xy, r.phi, jumps, case_.body_segment, case_.body_side, U, case_.sharp_trailing_edge);
-  const Forces f = pressure_forces(r.surface, case_.chord);
-  r.lift_coefficient = f.cy;
-  r.drag_coefficient = f.cx;
-  r.surface_circulation = f.circulation;
+  if (has_body) {
+    r.surface =
+        body_surface(laplace_, xy, r.phi, jumps, body_pieces, U, case_.sharp_trailing_edge);
+    const Forces f = pressure_forces(r.surface, case_.chord);
+    r.lift_coefficient = f.cy;
+    r.drag_coefficient = f.cx;
+    r.surface_circulation = f.circulation;
+  }
   r.kutta_joukowski_lift = -2.0 * r.circulation / (U * case_.chord);
   PointField g = point_gradient(laplace_, xy, r.phi, jumps);
   r.cp.resize(static_cast<std::size_t>(np));

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -32,9 +31,14 @@ fs::path tank_case(const fs::path& dir, double end_time) {
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
-  text = std::regex_replace(text, std::regex("end_time = [0-9.]+"), "end_time = " + std::to_string(end_time));
-  text = std::regex_replace(text, std::regex("input = \"tank_grid.toml\""),
-                            "input = \"" + (case_dir / "tank_grid.toml").string() + "\"");
+  auto replace_line = [&](const std::string& key, const std::string& line) {
+    const std::size_t a = text.find("\n" + key);
+    ASSERT_NE(a, std::string::npos) << key;
+    const std::size_t b = text.find('\n', a + 1);
+    text.replace(a + 1, b - a - 1, line);
+  };
+  replace_line("end_time = ", "end_time = " + std::to_string(end_time));
+  replace_line("input = ", "input = \"" + (case_dir / "tank_grid.toml").string() + "\"");
   const fs::path file = dir / ("tank_" + std::to_string(end_time) + ".toml");
   std::ofstream(file) << text;
   return file;

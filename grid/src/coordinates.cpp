@@ -27,6 +27,20 @@ void coons(int il, int jl, const Boundary& b, std::vector<double>& x, std::vecto
   y = std::move(p.y);
 }
 
+// Calls f(q) for every grid neighbour q != g along a grid line of any local copy of g
+// (a neighbour seen from several copies is visited once per copy).
+template <class F>
+void for_each_edge_neighbour(const Linking& linking, int g, F&& f) {
+  static constexpr int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+  for (const LocalPoint& p : linking.copies(g))
+    for (int e = 0; e < 4; ++e) {
+      const int i = p.i + di[e], j = p.j + dj[e];
+      if (i < 0 || j < 0 || i >= linking.il(p.segment) || j >= linking.jl(p.segment)) continue;
+      const int q = linking.global(p.segment, i, j);
+      if (q >= 0 && q != g) f(q);
+    }
+}
+
 }  // namespace
 
 void set_fixed_points(const GridSpec& spec, const Linking& linking, Coordinates& xy) {
@@ -144,19 +158,12 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
       any_unknown = true;
       double sx = 0, sy = 0;
       int count = 0;
-      for (const LocalPoint& p : linking.copies(g)) {
-        const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
-        for (int e = 0; e < 4; ++e) {
-          const int i = p.i + di[e], j = p.j + dj[e];
-          if (i < 0 || j < 0 || i >= linking.il(p.segment) || j >= linking.jl(p.segment)) continue;
-          const int q = linking.global(p.segment, i, j);
-          if (q >= 0 && known[q]) {
-            sx += xy.x[q];
-            sy += xy.y[q];
-            ++count;
-          }
-        }
-      }
+      for_each_edge_neighbour(linking, g, [&](int q) {
+        if (!known[q]) return;
+        sx += xy.x[q];
+        sy += xy.y[q];
+        ++count;
+      });
       if (count > 0) {
         xy.x[g] = sx / count;
         xy.y[g] = sy / count;
@@ -176,19 +183,11 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
     for (int g : filled) {
       double sx = 0, sy = 0;
       int count = 0;
-      for (const LocalPoint& p : linking.copies(g)) {
-        const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
-        for (int e = 0; e < 4; ++e) {
-          const int i = p.i + di[e], j = p.j + dj[e];
-          if (i < 0 || j < 0 || i >= linking.il(p.segment) || j >= linking.jl(p.segment)) continue;
-          const int q = linking.global(p.segment, i, j);
-          if (q >= 0 && q != g) {
-            sx += xy.x[q];
-            sy += xy.y[q];
-            ++count;
-          }
-        }
-      }
+      for_each_edge_neighbour(linking, g, [&](int q) {
+        sx += xy.x[q];
+        sy += xy.y[q];
+        ++count;
+      });
       if (count > 0) {
         xy.x[g] = sx / count;
         xy.y[g] = sy / count;

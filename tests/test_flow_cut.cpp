@@ -302,3 +302,64 @@ TEST(FlowCut, CutCrossingTwoSegmentsIsSecondOrderAndDrivesTheSteadySolver) {
   EXPECT_NEAR(r.lift_coefficient, 2 * pi * (1 - 1 / (5.06 * 5.06)), 0.01 * 2 * pi);
   EXPECT_NEAR(r.surface_circulation, gamma, 1e-2);
 }
+
+// The consistent boundary flux (LaplaceSolver::reaction) across a wake cut: phi = ln r +
+// J theta / (2 pi) on an O-grid with the cut at theta = 0, body flux from ln r, outer ring
+// Dirichlet. With the jumps passed, the reaction vanishes at every free point (the
+// discrete equations, cut points included) and its sum over the outer ring equals the
+// flux through the body (discrete conservation), 2 pi; without them it does not vanish.
+TEST(FlowCut, ReactionWithJumpsIsTheConsistentFlux) {
+  const int n = 64;
+  std::vector<Point> body;
+  for (int k = 0; k < n; ++k) body.push_back({std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)});
+  const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1);
+  const grid::Linking& L = og.linking;
+  auto sides = flow::all_neumann(L);
+  sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::LaplaceSolver solver(L, sides, {flow::WakeCut{0, Side::East}});
+  solver.assemble(og.xy);
+  const double J = 0.7;
+  const auto& cut = solver.cut_points(0);
+  flow::LaplaceData d;
+  d.flux = [](const flow::BoundaryEdge& e, double x, double y) {  // grad ln r . n
+    const double r2 = x * x + y * y;
+    return (x * e.nx + y * e.ny) / r2;
+  };
+  d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
+  for (int g = 0; g < L.n_points(); ++g) {
+    const double t = theta_of(og.xy.x[g], og.xy.y[g]);
+    const bool on_cut = std::find(cut.begin(), cut.end(), g) != cut.end() || t > 2 * pi - 1e-9;
+    d.dirichlet[g] = 0.5 * std::log(og.xy.x[g] * og.xy.x[g] + og.xy.y[g] * og.xy.y[g]) + J * (on_cut ? 0.0 : t) / (2 * pi);
+  }
+  d.jumps = {std::vector<double>(cut.size(), J)};
+  const auto phi = solver.solve(d);
+  const auto with = solver.reaction(phi, d.jumps), without = solver.reaction(phi);
+  const auto outer = L.side_points(0, Side::North);
+  double free_max = 0, free_max_without = 0, outer_sum = 0;
+  for (int g = 0; g < L.n_points(); ++g) {
+    const bool is_outer = std::find(outer.begin(), outer.end(), g) != outer.end();
+    if (is_outer) continue;
+    // body points carry their Neumann load: subtract it by comparing with the load-free interior only
+    const auto copies = L.copies(g);
+    bool on_body = false;
+    for (const auto& c : copies) on_body = on_body || c.j == 0;
+    if (on_body) continue;
+    free_max = std::max(free_max, std::abs(with[g]));
+    free_max_without = std::max(free_max_without, std::abs(without[g]));
+  }
+  auto side_sum = [&](const std::vector<int>& ids) {
+    double sum = 0;
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      if (std::find(ids.begin(), ids.begin() + static_cast<long>(k), ids[k]) == ids.begin() + static_cast<long>(k))
+        sum += with[ids[k]];
+    return sum;
+  };
+  outer_sum = side_sum(outer);
+  const double body_sum = side_sum(L.side_points(0, Side::South));
+  EXPECT_LT(free_max, 1e-10);
+  EXPECT_GT(free_max_without, 1e-2);
+  // Discrete conservation: what leaves through the outer ring enters through the body.
+  EXPECT_NEAR(outer_sum + body_sum, 0.0, 1e-10);
+  // ... and it is the source's flux 2 pi up to the edge quadrature of the body load.
+  EXPECT_NEAR(outer_sum, 2 * pi, 1e-5);
+}

@@ -98,8 +98,11 @@ class LaplaceSolver {
   /// no source, R_i at a Dirichlet point is the variationally consistent outward flux
   /// int N_i d(phi)/dn ds (zero at interior points up to round-off). Dividing by the
   /// lumped boundary length gives d(phi)/dn; this discrete Dirichlet-to-Neumann map is
-  /// symmetric, which is what conserves the wave energy. Cuts are not supported (throws).
-  std::vector<double> reaction(const std::vector<double>& phi) const;
+  /// symmetric, which is what conserves the wave energy. With cuts, `jumps` (as in
+  /// LaplaceData, empty: 0) shifts the cut corners of the B-side elements as the assembly
+  /// does, so R is again zero at every free point of a solution.
+  std::vector<double> reaction(const std::vector<double>& phi,
+                               const std::vector<std::vector<double>>& jumps = {}) const;
 
   const grid::Linking& linking() const { return *linking_; }
   int n_unknowns() const { return n_unknowns_; }

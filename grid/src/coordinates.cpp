@@ -80,6 +80,21 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
 
   std::vector<char> done(static_cast<std::size_t>(linking.n_segments()), 0);
   std::vector<double> bx, by;
+  // INMESH's linear interpolation between two opposite initialisation sides a and b
+  // (across i for West-East, across j for South-North).
+  auto linear = [&](const SegmentSpec& seg, Side a, Side b, bool across_i) {
+    const int il = seg.il, jl = seg.jl;
+    bx.assign(static_cast<std::size_t>(il * jl), 0.0);
+    by.assign(bx.size(), 0.0);
+    for (int j = 0; j < jl; ++j)
+      for (int i = 0; i < il; ++i) {
+        const double t = across_i ? static_cast<double>(i) / (il - 1) : static_cast<double>(j) / (jl - 1);
+        const int k = across_i ? j : i;
+        const Point pa = seg.side(a).points[k], pb = seg.side(b).points[k];
+        bx[j * il + i] = (1 - t) * pa.x + t * pb.x;
+        by[j * il + i] = (1 - t) * pa.y + t * pb.y;
+      }
+  };
   for (int s = 0; s < linking.n_segments(); ++s) {
     const SegmentSpec& seg = spec.segments[s];
     const int il = seg.il, jl = seg.jl;
@@ -94,23 +109,9 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
         return data(Side::East, j);
       }, bx, by);
     } else if (seg.side(Side::East).initialisation() && seg.side(Side::West).initialisation()) {
-      bx.assign(static_cast<std::size_t>(il * jl), 0.0);
-      by.assign(bx.size(), 0.0);
-      for (int j = 0; j < jl; ++j)
-        for (int i = 0; i < il; ++i) {
-          const double t = static_cast<double>(i) / (il - 1);
-          bx[j * il + i] = (1 - t) * data(Side::West, j).x + t * data(Side::East, j).x;
-          by[j * il + i] = (1 - t) * data(Side::West, j).y + t * data(Side::East, j).y;
-        }
+      linear(seg, Side::West, Side::East, true);
     } else if (seg.side(Side::North).initialisation() && seg.side(Side::South).initialisation()) {
-      bx.assign(static_cast<std::size_t>(il * jl), 0.0);
-      by.assign(bx.size(), 0.0);
-      for (int j = 0; j < jl; ++j)
-        for (int i = 0; i < il; ++i) {
-          const double t = static_cast<double>(j) / (jl - 1);
-          bx[j * il + i] = (1 - t) * data(Side::South, i).x + t * data(Side::North, i).x;
-          by[j * il + i] = (1 - t) * data(Side::South, i).y + t * data(Side::North, i).y;
-        }
+      linear(seg, Side::South, Side::North, false);
     } else {
       continue;
     }

@@ -87,6 +87,45 @@ std::vector<postprocess::StructuredBlock> field_blocks(const coupling::FlowSurfa
   return out;
 }
 
+// The final profile against the measured one (Duncan 1983): wave figures of both, the
+// shift that aligns the first troughs, the differences; and the comparison PNG.
+nlohmann::json duncan_comparison(const FreeSurfaceCase& c, const coupling::FreeSurfaceState& s, const fs::path& dir) {
+  std::vector<double> xm, em;
+  std::ifstream in(c.data_file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    double a = 0, b = 0;
+    if (ls >> a >> b) xm.push_back(a * c.data_unit), em.push_back(b * c.data_unit);
+  }
+  nlohmann::json j;
+  j["data"] = c.data_file.filename().string();
+  try {
+    const auto m = postprocess::wave_metrics(xm, em);
+    const auto k = postprocess::wave_metrics(s.x, s.eta, c.compare_from);
+    const auto cmp = postprocess::compare_profiles(s.x, s.eta, xm, em, c.compare_from);
+    j["measured"] = {{"wavelength", m.wavelength}, {"first_trough", m.first_trough}, {"first_crest", m.first_crest},
+                     {"first_trough_x", m.first_trough_x}};
+    j["computed"] = {{"wavelength", k.wavelength}, {"first_trough", k.first_trough}, {"first_crest", k.first_crest},
+                     {"first_trough_x", k.first_trough_x}, {"first_crest_x", k.first_crest_x}};
+    j["relative_difference"] = {{"wavelength", k.wavelength / m.wavelength - 1},
+                                {"first_trough", k.first_trough / m.first_trough - 1},
+                                {"first_crest", k.first_crest / m.first_crest - 1}};
+    j["phase_alignment"] = "measured x = computed x + shift (first troughs coincide)";
+    j["shift"] = cmp.shift;
+    j["rms_difference"] = cmp.rms_difference;
+    j["max_difference"] = cmp.max_difference;
+    j["compared_points"] = cmp.n_points;
+    std::ofstream f(dir / "duncan_profile.csv");
+    f << "x_shifted,eta\n" << std::setprecision(10);
+    for (std::size_t a = 0; a < s.x.size(); ++a) f << s.x[a] + cmp.shift << ',' << s.eta[a] << '\n';
+  } catch (const Error& e) {
+    j["error"] = std::string("no comparison: ") + e.what();
+  }
+  return j;
+}
+
 }  // namespace
 
 bool is_free_surface_case(const fs::path& file) {
@@ -129,6 +168,8 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
     }
     c.flow.surface = sides_from(gt->get("surface"), "surface", file, problems);
     c.flow.body = sides_from(gt->get("body"), "body", file, problems);
+    c.flow.wake = sides_from(gt->get("wake"), "wake", file, problems);
+    c.flow.sharp_trailing_edge = (*gt)["sharp_trailing_edge"].value_or(!c.flow.wake.empty());
     if (c.flow.surface.empty()) problems.push_back(where(file, gt) + ": [grid] surface lists no sides");
     c.flow.generation.tolerance = (*gt)["tolerance"].value_or(1e-7);
     c.flow.generation.max_iterations = static_cast<int>((*gt)["max_iterations"].value_or(int64_t{100}));
@@ -146,6 +187,10 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
     c.checkpoint_every = static_cast<int>((*fsurf)["checkpoint_every"].value_or(int64_t{100}));
     c.parameters.filter_every = static_cast<int>((*fsurf)["filter_every"].value_or(int64_t{0}));
     c.parameters.max_slope = (*fsurf)["max_slope"].value_or(0.6);
+    if (const toml::table* body = t["body"].as_table()) {
+      c.chord = (*body)["chord"].value_or(1.0);
+      if (!(c.chord > 0)) problems.push_back(where(file, body) + ": [body] chord must be positive");
+    }
     if (!(c.parameters.gravity > 0)) problems.push_back(where(file, fsurf) + ": gravity must be positive");
     if (!(c.end_time > 0)) problems.push_back(where(file, fsurf) + ": end_time must be positive");
     if (c.dt < 0) problems.push_back(where(file, fsurf) + ": dt = " + std::to_string(c.dt) + " must be >= 0");
@@ -161,7 +206,12 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
           problems.push_back(where(file, &n) + ": [[beach]] needs start != end and strength >= 0 (1/s)");
           continue;
         }
-        c.parameters.beaches.push_back({*s, *e, *k});
+        const std::string to = (*b)["potential"].value_or(std::string("mean"));
+        if (to != "mean" && to != "zero") {
+          problems.push_back(where(file, &n) + ": [[beach]] potential = \"" + to + "\": use \"mean\" or \"zero\"");
+          continue;
+        }
+        c.parameters.beaches.push_back({*s, *e, *k, to == "mean"});
       }
     if (const toml::table* ref = t["reference"].as_table()) {
       const std::string kind = (*ref)["kind"].value_or(std::string());
@@ -173,17 +223,25 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
         c.linear_amplitude = 4 * std::numbers::pi * k0 * *radius * *radius * std::exp(-k0 * *depth);
         c.window_begin = (*win)[0].value_or(0.0);
         c.window_end = (*win)[1].value_or(0.0);
+      } else if (kind == "duncan" && (*ref)["data"].value<std::string>()) {
+        c.data_file = file.parent_path() / *(*ref)["data"].value<std::string>();
+        c.data_unit = (*ref)["data_unit"].value_or(0.01);
+        c.compare_from = (*ref)["compare_from"].value_or(0.0);
+        if (!fs::exists(c.data_file))
+          problems.push_back(where(file, ref) + ": [reference] data file " + c.data_file.string() + " does not exist");
       } else if (kind == "standing_wave" && depth && c.wavenumber > 0) {
         const double k = c.wavenumber;
         c.linear_period = 2 * std::numbers::pi / std::sqrt(c.parameters.gravity * k * std::tanh(k * *depth));
       } else {
         problems.push_back(where(file, ref) + ": [reference] needs kind = \"standing_wave\" (depth, and a wavenumber) or "
-                                              "\"cylinder\" (radius, depth, window = [x0, x1], and a speed)");
+                                              "\"cylinder\" (radius, depth, window = [x0, x1], and a speed) or \"duncan\" (data = \"<file>\", "
+                                              "data_unit, compare_from)");
       }
     }
   }
   if (!problems.empty()) throw InputError(file.string(), std::move(problems));
   c.parameters.speed = coupling::speed_history(c.speed, c.ramp);
+  c.flow.speed = c.parameters.speed;
   return c;
 }
 
@@ -213,12 +271,21 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
   const bool append = !resume.empty();
   std::ofstream surf(dir / "free_surface.csv", append ? std::ios::app : std::ios::trunc);
   std::ofstream hist(dir / "history.csv", append ? std::ios::app : std::ios::trunc);
+  std::ofstream forces(dir / "forces.csv", append ? std::ios::app : std::ios::trunc);
   if (!append) {
     write_csv_header(surf, "time,x,eta,phi_s");
     write_csv_header(hist, "time,step,U,wave_height,energy,probe_eta");
+    write_csv_header(forces, "time,step,U,circulation,lift,drag,lift_coefficient,drag_coefficient");
   }
   surf << std::setprecision(12);
   hist << std::setprecision(12);
+  forces << std::setprecision(12);
+  // Coefficients on U0 (the ramp starts from rest) and the chord: F / (rho U0^2 c / 2).
+  const double q_ref = 0.5 * std::max(c.speed * c.speed, 1e-300) * c.chord;
+  struct ForceSample {
+    double time, circulation, lift, drag;
+  };
+  std::vector<ForceSample> force_history;
   std::vector<postprocess::PvdEntry> pvd;
   auto output = [&](const coupling::FreeSurfaceState& st) {
     for (std::size_t j = 0; j < st.x.size(); ++j)
@@ -236,6 +303,11 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
          << energy.back() << ',' << st.eta.front() << '\n';
     probe_t.push_back(st.time);
     probe_eta.push_back(st.eta.front());
+    if (f.has_forces) {
+      forces << st.time << ',' << st.step << ',' << c.parameters.speed(st.time) << ',' << f.circulation << ','
+             << f.lift << ',' << f.drag << ',' << f.lift / q_ref << ',' << f.drag / q_ref << '\n';
+      force_history.push_back({st.time, f.circulation, f.lift, f.drag});
+    }
   };
   if (!append) output(s);
   std::string failure;
@@ -258,8 +330,11 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
       const double el = std::chrono::duration<double>(now - t_start).count();
       const double rate = static_cast<double>(s.step - first) / std::max(el, 1e-9);
       const auto [lo, hi] = std::minmax_element(s.eta.begin(), s.eta.end());
-      err << "\rt = " << std::fixed << std::setprecision(3) << s.time << " s  step " << s.step << "/" << n_steps
-          << "  wave height " << std::setprecision(5) << (*hi - *lo) << " m  " << std::setprecision(1) << rate
+      err << "\rt = " << std::fixed << std::setprecision(3) << s.time << " s  step " << s.step << "/" << n_steps;
+      if (!force_history.empty())
+        err << "  Gamma " << std::setprecision(5) << force_history.back().circulation << "  CL "
+            << std::setprecision(4) << force_history.back().lift / q_ref;
+      err << "  wave height " << std::setprecision(5) << (*hi - *lo) << " m  " << std::setprecision(1) << rate
           << " steps/s  left " << static_cast<double>(n_steps - s.step) / std::max(rate, 1e-9) << " s   "
           << std::defaultfloat << std::flush;
       last_progress = now;
@@ -271,7 +346,9 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
   postprocess::write_pvd(dir / "grid.pvd", pvd);
   surf.close();  // complete before the plot script reads them
   hist.close();
-  SEGWAVE_REQUIRE(surf.good() && hist.good(), "error writing " << (dir / "free_surface.csv").string() << " or history.csv");
+  forces.close();
+  SEGWAVE_REQUIRE(surf.good() && hist.good() && forces.good(),
+                  "error writing " << (dir / "free_surface.csv").string() << ", history.csv or forces.csv");
   const double runtime = std::chrono::duration<double>(clock::now() - t_start).count();
 
   nlohmann::json j;
@@ -332,11 +409,43 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
       // no wave train in the window: leave the wavelength out
     }
   }
+  if (!force_history.empty()) {
+    // Final values and the means over the last quarter of the run (a steady state
+    // oscillates about them).
+    const auto& last = force_history.back();
+    j["circulation"] = last.circulation;
+    j["lift_coefficient"] = last.lift / q_ref;
+    j["drag_coefficient"] = last.drag / q_ref;
+    double sl = 0.0, sd = 0.0, sg = 0.0;
+    int n = 0;
+    for (const auto& fh : force_history)
+      if (fh.time >= 0.75 * s.time) sl += fh.lift, sd += fh.drag, sg += fh.circulation, ++n;
+    if (n > 0) {
+      j["last_quarter_mean"] = {{"circulation", sg / n}, {"lift_coefficient", sl / n / q_ref},
+                                {"drag_coefficient", sd / n / q_ref}, {"drag_per_rho", sd / n}};
+      if (c.linear_amplitude > 0)  // linear theory: R / rho = g A^2 / 4 (energy flux of the train)
+        j["linear_wave_resistance_per_rho"] = c.parameters.gravity * c.linear_amplitude * c.linear_amplitude / 4;
+    }
+    j["chord"] = c.chord;
+  }
+  if (!c.data_file.empty()) j["duncan"] = duncan_comparison(c, s, dir);
   std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
   const auto plot = postprocess::run_plot_script(
       "plot_free_surface.py", {(dir / "free_surface.csv").string(), (dir / "free_surface.png").string()});
   out << plot.message << "\n";
-  out << "wrote " << (dir / "summary.json").string() << ", free_surface.csv, history.csv, grid.pvd, checkpoint.txt\n";
+  if (!force_history.empty())
+    out << postprocess::run_plot_script("plot_forces.py",
+                                        {(dir / "forces.csv").string(), (dir / "forces.png").string()})
+               .message
+        << "\n";
+  if (fs::exists(dir / "duncan_profile.csv"))
+    out << postprocess::run_plot_script("plot_duncan.py", {(dir / "duncan_profile.csv").string(), c.data_file.string(),
+                                                           (dir / "duncan_comparison.png").string(),
+                                                           std::to_string(c.data_unit)})
+               .message
+        << "\n";
+  out << "wrote " << (dir / "summary.json").string()
+      << ", free_surface.csv, history.csv, forces.csv, grid.pvd, checkpoint.txt\n";
   if (!failure.empty()) {
     err << "segwave run: stopped: " << failure << "\nthe last good state is in " << (dir / "checkpoint.txt").string()
         << "\n";

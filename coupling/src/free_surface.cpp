@@ -70,16 +70,34 @@ void free_surface_rhs(const FreeSurfaceState& s, const std::vector<double>& w, d
   const auto px = derivative(s.x, s.phi_s);
   eta_t.resize(n);
   phi_t.resize(n);
+  // The potential each beach relaxes to: its nu-weighted mean over the zone, or 0.
+  std::vector<double> target(p.beaches.size(), 0.0);
+  for (std::size_t z = 0; z < p.beaches.size(); ++z) {
+    if (!p.beaches[z].potential_to_mean) continue;
+    double sw = 0.0, sp = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double dxj = 0.5 * (s.x[std::min(j + 1, n - 1)] - s.x[j == 0 ? 0 : j - 1]);
+      const double wj = p.beaches[z].nu(s.x[j]) * dxj;
+      sw += wj;
+      sp += wj * s.phi_s[j];
+    }
+    if (sw > 0) target[z] = sp / sw;
+  }
   for (std::size_t j = 0; j < n; ++j) {
     const double q = 1.0 + ex[j] * ex[j];
-    double nu = 0.0;
-    for (const DampingZone& z : p.beaches) nu += z.nu(s.x[j]);
+    double nu = 0.0, damp_phi = 0.0;
+    for (std::size_t z = 0; z < p.beaches.size(); ++z) {
+      const double v = p.beaches[z].nu(s.x[j]);
+      nu += v;
+      damp_phi += v * (s.phi_s[j] - target[z]);
+    }
     eta_t[j] = w[j] * q - (U + px[j]) * ex[j] - nu * s.eta[j];
-    phi_t[j] = -U * px[j] - 0.5 * px[j] * px[j] - p.gravity * s.eta[j] + 0.5 * w[j] * w[j] * q - nu * s.phi_s[j];
+    phi_t[j] = -U * px[j] - 0.5 * px[j] * px[j] - p.gravity * s.eta[j] + 0.5 * w[j] * w[j] * q - damp_phi;
   }
   if (p.hold_ends_with_stream && U != 0.0) {
-    eta_t.front() = phi_t.front() = 0.0;
-    eta_t.back() = phi_t.back() = 0.0;
+    eta_t.front() = eta_t.back() = 0.0;
+    phi_t.front() = phi_t[1];
+    phi_t.back() = phi_t[n - 2];
   }
 }
 
@@ -129,13 +147,14 @@ SurfaceFlow FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
   static constexpr double b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
   FreeSurfaceState stage = state;
   std::vector<double> eta_acc(state.eta), phi_acc(state.phi_s), et, pt;
-  SurfaceFlow first;
+  SurfaceFlow first, last;
   for (int k = 0; k < 4; ++k) {
     stage.time = t0 + c[k] * dt;
     const double U = p_.speed(stage.time);
     SurfaceFlow flow = solver_->solve(stage, U);
     SEGWAVE_REQUIRE(flow.w.size() == n, "surface solver returned " << flow.w.size() << " values for " << n << " stations");
     if (k == 0) first = flow;
+    if (k == 3) last = flow;
     free_surface_rhs(stage, flow.w, U, p_, et, pt);
     for (std::size_t j = 0; j < n; ++j) {
       eta_acc[j] += dt * b[k] * et[j];
@@ -155,7 +174,14 @@ SurfaceFlow FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
   next.phi_s = std::move(phi_acc);
   next.time = t0 + dt;
   next.step = state.step + 1;
-  next.circulation = first.circulation;
+  // The last stage sits at the end of the step: its wake is the new state's (it was
+  // carried with the stream from the step's start, the trailing-edge value from the Kutta
+  // condition on the predicted surface; the next step's first stage recomputes it).
+  next.circulation = last.circulation;
+  next.wake_jump = std::move(last.wake_jump);
+  next.wake_time = next.time;
+  for (double v : next.wake_jump)
+    if (!std::isfinite(v)) throw NumericalError("free surface: non-finite wake jump at t = " + std::to_string(next.time));
   if (p_.filter_every > 0 && next.step % p_.filter_every == 0) {
     smooth5(next.eta);
     smooth5(next.phi_s);
@@ -208,6 +234,7 @@ FreeSurfaceState read_checkpoint(const std::filesystem::path& file) {
   }
   const auto m = static_cast<std::size_t>(real("number of wake values"));
   for (std::size_t j = 0; j < m; ++j) s.wake_jump.push_back(real("wake jump"));
+  s.wake_time = s.time;
   return s;
 }
 

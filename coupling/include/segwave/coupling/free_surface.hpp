@@ -24,16 +24,24 @@ struct FreeSurfaceState {
   std::vector<double> x;      ///< stations (m)
   std::vector<double> eta;    ///< elevation (m)
   std::vector<double> phi_s;  ///< surface potential (m^2/s)
-  double circulation = 0.0;   ///< Gamma of a lifting body (m^2/s), set by the surface solver
-  std::vector<double> wake_jump;  ///< [phi] along the wake cut, carried by the surface solver
+  double circulation = 0.0;   ///< Gamma of a lifting body (m^2/s, counter-clockwise), set by the surface solver
+  /// [phi] = phi_B - phi_A at the points of the wake cut from the trailing edge (index 0,
+  /// where it equals the bound circulation in the cut's sense) to the downstream end, at
+  /// time wake_time; empty: no wake yet (all zero). Carried by the surface solver.
+  std::vector<double> wake_jump;
+  /// Time of wake_jump. Equal to `time` between steps; inside a step the stages keep the
+  /// step's start, so a solver sees how far the wake has travelled since.
+  double wake_time = 0.0;
 };
 
 /// What a flow solve returns besides W.
 struct SurfaceFlow {
   std::vector<double> w;      ///< phi_y at every station (m/s)
-  double circulation = 0.0;   ///< after the Kutta condition
-  double lift = 0.0;          ///< force per unit span / (rho), +y (m^3/s^2)
-  double drag = 0.0;          ///< force per unit span / (rho), +x (wave resistance)
+  double circulation = 0.0;   ///< counter-clockwise, after the Kutta condition (m^2/s)
+  std::vector<double> wake_jump;  ///< the wake's jump at this stage (see FreeSurfaceState)
+  bool has_forces = false;    ///< lift and drag were evaluated (solvers do it at the start of a step)
+  double lift = 0.0;          ///< force per unit span / rho, +y, hydrostatics excluded (m^3/s^2)
+  double drag = 0.0;          ///< force per unit span / rho, +x (the wave resistance in a steady state)
 };
 
 /// The Dirichlet-to-Neumann step. Implementations may keep warm-start state (grid,
@@ -46,10 +54,15 @@ class SurfaceSolver {
 
 /// Numerical beach: nu(x) = strength * ((x - start) / (end - start))^2 inside [start, end]
 /// (start > end for an upstream beach, growing towards the upstream end), 0 outside.
+/// eta relaxes to 0; phi_s relaxes to its nu-weighted mean over the zone (or to 0): the
+/// potential of a lifting body's far field is a constant that differs between the two
+/// ends (by about the circulation), and pulling it to 0 would drive a current and a
+/// set-down of the surface in the beach.
 struct DampingZone {
   double start = 0.0;
   double end = 0.0;
   double strength = 0.0;  ///< 1/s
+  bool potential_to_mean = true;
   double nu(double x) const;
 };
 
@@ -59,9 +72,10 @@ struct FreeSurfaceParameters {
   std::vector<DampingZone> beaches;
   int filter_every = 0;          ///< apply the 5-point smoothing filter every N steps (0: never)
   double max_slope = 1.0;        ///< |eta_x| above this stops the run (breaking / multi-valued)
-  /// With a stream (U != 0) the end stations keep their values (eta, phi_s stay as they
-  /// are, normally 0 behind the beaches): the inflow end needs a condition, and one-sided
-  /// advection there is unstable. Without a stream (a tank) the ends move freely.
+  /// With a stream (U != 0) the end stations keep their elevation (normally 0 behind the
+  /// beaches): the inflow end needs a condition, and one-sided advection there is
+  /// unstable; their phi_s moves with the neighbouring station's (no jump against a far
+  /// field constant). Without a stream (a tank) the ends move freely.
   bool hold_ends_with_stream = true;
 };
 

@@ -162,17 +162,49 @@ TEST(FreeSurface, SteepeningBeyondTheLimitStopsWithTheLastGoodState) {
 }
 
 TEST(FreeSurface, BeachAbsorbsTheWaveEnergy) {
-  TankDtN tank(L, D, 64);
-  FreeSurfaceParameters p;
-  p.gravity = g;
-  p.beaches = {{0.5 * L, L, 5.0}};
-  FreeSurfaceIntegrator rk(tank, p);
-  FreeSurfaceState s = standing_wave(tank, 0.002);
-  const double e0 = wave_energy(s, tank.solve(s, 0).w, g);
-  for (int n = 0; n < 1000; ++n) rk.step(s, 0.005);
-  const double e1 = wave_energy(s, tank.solve(s, 0).w, g);
-  EXPECT_LT(e1 / e0, 0.01);
-  EXPECT_GT(e1, 0.0);
+  // Both ways of relaxing the potential: to 0, and to the zone's mean (the default).
+  for (const bool to_mean : {false, true}) {
+    TankDtN tank(L, D, 64);
+    FreeSurfaceParameters p;
+    p.gravity = g;
+    p.beaches = {{0.5 * L, L, 5.0, to_mean}};
+    FreeSurfaceIntegrator rk(tank, p);
+    FreeSurfaceState s = standing_wave(tank, 0.002);
+    const double e0 = wave_energy(s, tank.solve(s, 0).w, g);
+    for (int n = 0; n < 1000; ++n) rk.step(s, 0.005);
+    const double e1 = wave_energy(s, tank.solve(s, 0).w, g);
+    std::printf("beach, potential to %s: energy left %.4g\n", to_mean ? "mean" : "zero", e1 / e0);
+    // relaxing phi_s to 0 also damps the mode's part that is uniform over the zone
+    EXPECT_LT(e1 / e0, to_mean ? 0.02 : 0.01);
+    EXPECT_GT(e1, 0.0);
+  }
+}
+
+TEST(FreeSurface, BeachRelaxingToTheMeanKeepsAUniformPotential) {
+  // A lifting body's far field is a constant potential: the default beach must leave it
+  // (and the flat surface) alone; relaxing to 0 drives it down and sets the surface down.
+  for (const bool to_mean : {true, false}) {
+    TankDtN tank(L, D, 64);
+    FreeSurfaceParameters p;
+    p.gravity = g;
+    p.beaches = {{0.5 * L, L, 5.0, to_mean}};
+    FreeSurfaceIntegrator rk(tank, p);
+    FreeSurfaceState s = standing_wave(tank, 0.0);
+    for (double& v : s.phi_s) v = 0.3;
+    for (int n = 0; n < 50; ++n) rk.step(s, 0.005);
+    double eta_max = 0.0, phi_dev = 0.0;
+    for (std::size_t j = 0; j < s.x.size(); ++j) {
+      eta_max = std::max(eta_max, std::abs(s.eta[j]));
+      phi_dev = std::max(phi_dev, std::abs(s.phi_s[j] - 0.3));
+    }
+    if (to_mean) {
+      EXPECT_LT(eta_max, 1e-12);
+      EXPECT_LT(phi_dev, 1e-12);
+    } else {
+      EXPECT_GT(eta_max, 1e-4);
+      EXPECT_GT(phi_dev, 1e-2);
+    }
+  }
 }
 
 TEST(FreeSurface, SpeedHistoryIsImpulsiveOrRamped) {

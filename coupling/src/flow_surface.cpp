@@ -89,6 +89,22 @@ std::vector<std::vector<double>> FlowSurfaceSolver::piece_jumps(const std::vecto
   return out;
 }
 
+namespace {
+// The Kutta condition: equal and opposite tangential velocity at the two body points next
+// to the trailing edge (k = 1 and N - 1 of the loop), linear in the trailing-edge jump.
+// The unsteady form (equal pressure, dJ/dt = -(q_B^2 - q_A^2) / 2) was tried: on these
+// grids it holds the circulation back further (Gamma / Gamma_steady 0.36 instead of 0.50
+// at s = 1 semichord after an impulsive start, Wagner 0.59; docs/coupling.md).
+double kutta(const flow::BodySurface& b0, const flow::BodySurface& b1, double time) {
+  const int N = static_cast<int>(b0.points.size()) - 1;
+  const double ka = b0.vt[1] + b0.vt[N - 1], kb = b1.vt[1] + b1.vt[N - 1];
+  if (!(std::abs(kb) > 0.0) || !std::isfinite(ka))
+    throw NumericalError("Kutta condition: the unit circulation gives no trailing-edge velocity (t = " +
+                         std::to_string(time) + ")");
+  return -ka / kb;
+}
+}  // namespace
+
 SurfaceFlow FlowSurfaceSolver::solve(const FreeSurfaceState& state, double U) {
   SEGWAVE_REQUIRE(state.x.size() == grid_->stations().size(),
                   "free surface: " << state.x.size() << " stations, the grid has " << grid_->stations().size());
@@ -150,12 +166,7 @@ SurfaceFlow FlowSurfaceSolver::solve(const FreeSurfaceState& state, double U) {
         flow::body_surface(*laplace_, xy, sol[0], d0.jumps, body_pieces_, U, options_.sharp_trailing_edge);
     const flow::BodySurface b1 =
         flow::body_surface(*laplace_, xy, sol[1], d1.jumps, body_pieces_, 0.0, options_.sharp_trailing_edge);
-    const int N = static_cast<int>(b0.points.size()) - 1;
-    const double ka = b0.vt[1] + b0.vt[N - 1], kb = b1.vt[1] + b1.vt[N - 1];
-    if (!(std::abs(kb) > 0.0) || !std::isfinite(ka))
-      throw NumericalError("Kutta condition: the unit circulation gives no trailing-edge velocity (t = " +
-                           std::to_string(state.time) + ")");
-    gamma_te = -ka / kb;
+    gamma_te = kutta(b0, b1, state.time);
     phi_ = std::move(sol[0]);
     for (std::size_t g = 0; g < phi_.size(); ++g) phi_[g] += gamma_te * sol[1][g];
   } else {

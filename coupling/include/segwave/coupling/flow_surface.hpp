@@ -16,6 +16,8 @@
 /// two right-hand sides) and is fixed by the Kutta condition (equal and opposite
 /// tangential velocity at the two body points next to the trailing edge). Unconditionally
 /// stable for any time step, exact for a uniform stream up to the linear interpolation.
+/// A stage far from its step's start (time - wake_time large) carries the trailing-edge
+/// value over the whole cut: one solve then gives the steady lifting flow.
 ///
 /// Forces (lift +y, drag +x, per unit span / rho, hydrostatics excluded) by integrating
 /// p / rho = -(phi_t + |V|^2 / 2 - U^2 / 2) over the body polygon, at the first stage of

@@ -1,0 +1,107 @@
+// Lifting bodies under a free surface (coupling::FlowSurfaceSolver with a wake cut):
+// the circulation after an impulsive start against Wagner's function, and the wake's
+// bookkeeping (Kelvin: the jump far downstream stays 0 until the starting vortex arrives).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "segwave/coupling/flow_surface.hpp"
+#include "segwave/grid/deck.hpp"
+
+namespace segwave {
+namespace {
+
+using coupling::FlowSurfaceOptions;
+using coupling::FlowSurfaceSolver;
+using coupling::FreeSurfaceState;
+using grid::Side;
+
+// tests/data/wagner_deep.inp: cases/translating_hydrofoil/make_deck.py with
+//   depth=1.0 y0=-2.5 x0=-2 x1=5 dx=0.04 q=12 p=12 ymid=0.3
+// NACA 0012, c = 0.203 m, 5 deg, mid-chord 1 m (4.9 chords) deep, 48 points on the foil.
+constexpr double chord = 0.203, U = 0.8;
+
+FlowSurfaceOptions hydrofoil_options() {
+  FlowSurfaceOptions o;
+  o.surface = {{13, Side::North}, {12, Side::North}, {11, Side::North}};
+  o.body = {{4, Side::South}, {5, Side::South}, {1, Side::South}, {2, Side::South}, {3, Side::South}};
+  o.wake = {{3, Side::East}, {10, Side::South}};
+  o.generation.tolerance = 1e-9;
+  return o;
+}
+
+FlowSurfaceSolver deep_solver() {
+  return FlowSurfaceSolver(grid::read_deck(std::string(SEGWAVE_SOURCE_DIR) + "/tests/data/wagner_deep.inp").spec,
+                           hydrofoil_options());
+}
+
+FreeSurfaceState still(const FlowSurfaceSolver& solver) {
+  FreeSurfaceState s;
+  s.x = solver.stations();
+  s.eta.assign(s.x.size(), 0.0);
+  s.phi_s.assign(s.x.size(), 0.0);
+  return s;
+}
+
+// R. T. Jones's approximation of Wagner's function, s = 2 U t / c semichords travelled.
+double wagner(double s) { return 1.0 - 0.165 * std::exp(-0.0455 * s) - 0.335 * std::exp(-0.3 * s); }
+
+TEST(LiftingSurface, CirculationAfterAnImpulsiveStartFollowsWagner) {
+  FlowSurfaceSolver solver = deep_solver();
+  ASSERT_TRUE(solver.lifting());
+  // The steady circulation on the same grid and surface: one stage lasting 1e6 s carries
+  // the shed circulation over the whole cut (a uniform jump) and the pressure Kutta
+  // condition tends to the steady one.
+  FreeSurfaceState s = still(solver);
+  s.time = 1e6;
+  const double gamma_steady = solver.solve(s, U).circulation;
+  // Thin-aerofoil sign: the stream in +x, nose up: clockwise circulation, lift up.
+  EXPECT_LT(gamma_steady, 0.0);
+  const double cl_kj = -2.0 * gamma_steady / (U * chord);
+  std::printf("steady: Gamma %.6f m^2/s, Kutta-Joukowski C_L %.4f\n", gamma_steady, cl_kj);
+  EXPECT_NEAR(cl_kj, 0.60, 0.05);  // NACA 0012 at 5 deg, unbounded: 0.603 (docs/flow.md)
+
+  // Impulsive start: the wake carried with the stream, one solve per step.
+  s = still(solver);
+  const int per = 40;                 // steps per chord travelled: 0.05 semichords per step
+  const double dt = chord / (per * U);  // (160 changes the ratios below by < 0.004)
+  std::vector<double> t_out, ratio;
+  for (int n = 0; n < 10 * per; ++n) {
+    s.wake_time = n * dt;
+    s.time = (n + 1) * dt;
+    const auto f = solver.solve(s, U);
+    s.wake_jump = f.wake_jump;
+    // Kelvin: nothing has reached the downstream end yet (the start is 0.1 m from the
+    // trailing edge at most 2 m in 400 steps; the cut is 4.9 m long; the interpolation
+    // smears the front, so not exactly 0)
+    ASSERT_LT(std::abs(f.wake_jump.back()), 1e-12 * std::abs(gamma_steady));
+    t_out.push_back(s.time);
+    ratio.push_back(f.circulation / gamma_steady);
+  }
+  // Measured (this grid; the finer ones of docs/coupling.md agree to 0.01): the
+  // circulation lags Wagner's flat-plate function early on (0.21 instead of 0.51 after
+  // 0.05 semichords, 0.50 instead of 0.59 after 1) and joins it as the starting vortex
+  // leaves: the difference shrinks monotonically and is below 0.02 from 10 semichords.
+  double previous = -1.0;
+  for (const double sc : {0.05, 0.25, 1.0, 2.0, 5.0, 10.0, 20.0}) {
+    const auto k = static_cast<std::size_t>(std::lround(sc * chord / (2 * U) / dt)) - 1;
+    const double s_k = 2 * U * t_out[k] / chord;
+    const double diff = ratio[k] - wagner(s_k);
+    std::printf("s = %5.2f: Gamma / Gamma_steady %.4f, Wagner %.4f, difference %+.4f\n", s_k, ratio[k], wagner(s_k),
+                diff);
+    EXPECT_LT(diff, 0.0) << "at s = " << s_k;  // the lag: below Wagner throughout ...
+    EXPECT_GT(diff, previous) << "at s = " << s_k;  // ... by less and less
+    if (sc >= 10.0) {
+      EXPECT_NEAR(ratio[k], wagner(s_k), 0.02) << "at s = " << s_k;
+    }
+    previous = diff;
+  }
+  // Circulation grows monotonically towards the steady value (no overshoot at depth).
+  for (std::size_t k = 1; k < ratio.size(); ++k) EXPECT_GE(ratio[k], ratio[k - 1] - 1e-9) << "step " << k;
+  EXPECT_LT(ratio.back(), 1.0);
+}
+
+}  // namespace
+}  // namespace segwave

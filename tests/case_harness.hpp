@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -62,6 +63,34 @@ inline void expect_case(const CaseRun& r, double min_jacobian, double max_skew_d
   EXPECT_NEAR(o["min_jacobian"].get<double>(), min_jacobian, rel_tol * min_jacobian);
   EXPECT_NEAR(o["max_skew_deg"].get<double>(), max_skew_deg, rel_tol * max_skew_deg);
   EXPECT_NEAR(o["max_growth_ratio"].get<double>(), max_growth, rel_tol * max_growth);
+}
+
+/// A copy of a committed case file in dir with some lines replaced: each pair is the
+/// beginning of a line ("end_time = ") and the whole new line. Fails the test if a key
+/// is missing.
+inline fs::path case_variant(const fs::path& source, const fs::path& dir, const std::string& name,
+                             const std::vector<std::pair<std::string, std::string>>& lines) {
+  std::ifstream in(source);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = "\n" + ss.str();
+  for (const auto& [key, line] : lines) {
+    const std::size_t a = text.find("\n" + key);
+    EXPECT_NE(a, std::string::npos) << source << ": no line starting with " << key;
+    if (a == std::string::npos) continue;
+    const std::size_t b = text.find('\n', a + 1);
+    text.replace(a + 1, b - a - 1, line);
+  }
+  fs::create_directories(dir);
+  const fs::path file = dir / name;
+  std::ofstream(file) << text.substr(1);
+  return file;
+}
+
+/// summary.json of a run directory.
+inline nlohmann::json read_summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
 }
 
 }  // namespace case_harness

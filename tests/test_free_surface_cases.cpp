@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "case_harness.hpp"
 #include "commands.hpp"
 #include "segwave/coupling/free_surface.hpp"
 
@@ -27,27 +28,13 @@ fs::path fresh(const std::string& name) {
 
 // The committed case with end_time replaced and the grid input made absolute.
 fs::path tank_case(const fs::path& dir, double end_time) {
-  std::ifstream in(case_dir / "standing_wave_tank.toml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  auto replace_line = [&](const std::string& key, const std::string& line) {
-    const std::size_t a = text.find("\n" + key);
-    ASSERT_NE(a, std::string::npos) << key;
-    const std::size_t b = text.find('\n', a + 1);
-    text.replace(a + 1, b - a - 1, line);
-  };
-  replace_line("end_time = ", "end_time = " + std::to_string(end_time));
-  replace_line("input = ", "input = \"" + (case_dir / "tank_grid.toml").string() + "\"");
-  const fs::path file = dir / ("tank_" + std::to_string(end_time) + ".toml");
-  std::ofstream(file) << text;
-  return file;
+  return case_harness::case_variant(case_dir / "standing_wave_tank.toml", dir,
+                                    "tank_" + std::to_string(end_time) + ".toml",
+                                    {{"end_time = ", "end_time = " + std::to_string(end_time)},
+                                     {"input = ", "input = \"" + (case_dir / "tank_grid.toml").string() + "\""}});
 }
 
-nlohmann::json summary(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  return nlohmann::json::parse(in);
-}
+nlohmann::json summary(const fs::path& dir) { return case_harness::read_summary(dir); }
 
 }  // namespace
 

@@ -62,6 +62,24 @@ TEST(LiftingSurface, CirculationAfterAnImpulsiveStartFollowsWagner) {
   const double cl_kj = -2.0 * gamma_steady / (U * chord);
   std::printf("steady: Gamma %.6f m^2/s, Kutta-Joukowski C_L %.4f\n", gamma_steady, cl_kj);
   EXPECT_NEAR(cl_kj, 0.60, 0.05);  // NACA 0012 at 5 deg, unbounded: 0.603 (docs/flow.md)
+  {
+    // The steady state as the start of a step: the pressure forces (phi_t = 0 at the first
+    // sample) against Kutta-Joukowski, and no drag in a steady flow without waves.
+    FreeSurfaceState steady = still(solver);
+    steady.wake_jump.assign(static_cast<std::size_t>(solver.n_wake_points()),
+                            solver.solve(s, U).wake_jump[0]);
+    steady.time = steady.wake_time = 0.0;
+    const auto f = solver.solve(steady, U);
+    ASSERT_TRUE(f.has_forces);
+    const double cl = f.lift / (0.5 * U * U * chord), cd = f.drag / (0.5 * U * U * chord);
+    std::printf("steady: pressure C_L %.4f, C_D %.2e, Gamma %.6f\n", cl, cd, f.circulation);
+    EXPECT_NEAR(f.circulation, gamma_steady, 1e-4 * std::abs(gamma_steady));
+    EXPECT_NEAR(cl, cl_kj, 0.03 * cl_kj);
+    // d'Alembert: 0. The pressure integration over the 48-point polygon leaves 0.0100
+    // (measured; the leading-edge suction is under-resolved): the wave resistance of the
+    // hydrofoil cases carries this error (docs/validation.md).
+    EXPECT_LT(std::abs(cd), 0.012);
+  }
 
   // Impulsive start: the wake carried with the stream, one solve per step.
   s = still(solver);

@@ -103,8 +103,13 @@ nlohmann::json duncan_comparison(const FreeSurfaceCase& c, const coupling::FreeS
   j["data"] = c.data_file.filename().string();
   try {
     const auto m = postprocess::wave_metrics(xm, em);
-    const auto k = postprocess::wave_metrics(s.x, s.eta, c.compare_from);
-    const auto cmp = postprocess::compare_profiles(s.x, s.eta, xm, em, c.compare_from);
+    // The computed train inside the window: behind the bow of the foil, ahead of the beach
+    // (the damping zone changes the waves' length and height).
+    std::vector<double> xs, es;
+    for (std::size_t a = 0; a < s.x.size(); ++a)
+      if (s.x[a] >= c.window_begin && s.x[a] <= c.window_end) xs.push_back(s.x[a]), es.push_back(s.eta[a]);
+    const auto k = postprocess::wave_metrics(xs, es);
+    const auto cmp = postprocess::compare_profiles(xs, es, xm, em);
     j["measured"] = {{"wavelength", m.wavelength}, {"first_trough", m.first_trough}, {"first_crest", m.first_crest},
                      {"first_trough_x", m.first_trough_x}};
     j["computed"] = {{"wavelength", k.wavelength}, {"first_trough", k.first_trough}, {"first_crest", k.first_crest},
@@ -119,7 +124,7 @@ nlohmann::json duncan_comparison(const FreeSurfaceCase& c, const coupling::FreeS
     j["compared_points"] = cmp.n_points;
     std::ofstream f(dir / "duncan_profile.csv");
     f << "x_shifted,eta\n" << std::setprecision(10);
-    for (std::size_t a = 0; a < s.x.size(); ++a) f << s.x[a] + cmp.shift << ',' << s.eta[a] << '\n';
+    for (std::size_t a = 0; a < xs.size(); ++a) f << xs[a] + cmp.shift << ',' << es[a] << '\n';
   } catch (const Error& e) {
     j["error"] = std::string("no comparison: ") + e.what();
   }
@@ -226,7 +231,12 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
       } else if (kind == "duncan" && (*ref)["data"].value<std::string>()) {
         c.data_file = file.parent_path() / *(*ref)["data"].value<std::string>();
         c.data_unit = (*ref)["data_unit"].value_or(0.01);
-        c.compare_from = (*ref)["compare_from"].value_or(0.0);
+        const toml::array* w = (*ref)["window"].as_array();
+        if (!w || w->size() != 2 || !(*w)[0].value<double>() || !(*w)[1].value<double>() ||
+            !(*(*w)[0].value<double>() < *(*w)[1].value<double>()))
+          problems.push_back(where(file, ref) + ": [reference] kind = \"duncan\" needs window = [x0, x1] (m, x0 < x1)");
+        else
+          c.window_begin = *(*w)[0].value<double>(), c.window_end = *(*w)[1].value<double>();
         if (!fs::exists(c.data_file))
           problems.push_back(where(file, ref) + ": [reference] data file " + c.data_file.string() + " does not exist");
       } else if (kind == "standing_wave" && depth && c.wavenumber > 0) {
@@ -235,7 +245,7 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
       } else {
         problems.push_back(where(file, ref) + ": [reference] needs kind = \"standing_wave\" (depth, and a wavenumber) or "
                                               "\"cylinder\" (radius, depth, window = [x0, x1], and a speed) or \"duncan\" (data = \"<file>\", "
-                                              "data_unit, compare_from)");
+                                              "data_unit, window = [x0, x1])");
       }
     }
   }

@@ -36,10 +36,9 @@ struct FreeSurfaceCase {
   double window_begin = 0.0, window_end = 0.0;
   double chord = 1.0;  ///< [body] chord: reference length of the force coefficients (m)
   /// [reference] kind = "duncan": the measured profile (x, eta in data_unit metres) the
-  /// final computed profile is compared with downstream of compare_from (m).
+  /// final computed profile inside the window (window_begin..window_end) is compared with.
   std::filesystem::path data_file;
   double data_unit = 0.01;
-  double compare_from = 0.0;
 };
 
 /// Reads a free-surface case; the grid input (deck or TOML grid case) is relative to the

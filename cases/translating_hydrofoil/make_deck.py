@@ -107,9 +107,14 @@ def main():
     top, st = piecewise(X0, xa, xb, X1, A, M, C)
     # vertical sides: geometric below the box (deep, coarse), uniform in and above it
     d_mid = 2 * cfg["ymid"] / (H - 2)
-    side = geometric(Y0, YC - cfg["ymid"], P - 2, d_mid)[:-1]
-    side += [YC - cfg["ymid"] + d_mid * k for k in range(H - 2)]
-    side += [YC + cfg["ymid"] + (Y1 - YC - cfg["ymid"]) * k / (Q - 1) for k in range(Q)]
+    # The middle band is centred where the chord line, continued behind the trailing edge,
+    # meets the box: the cut then leaves the edge along the bisector of its wedge (a cut
+    # pulled towards the mid-chord depth leaves at 4 deg against the 3 deg of the lower
+    # surface's extension at 5 deg incidence, and the trailing-edge cell folds).
+    YB = foil(TE)[1] - cfg["ymid"] * math.tan(ALPHA)
+    side = geometric(Y0, YB - cfg["ymid"], P - 2, d_mid)[:-1]
+    side += [YB - cfg["ymid"] + d_mid * k for k in range(H - 2)]
+    side += geometric(Y1, YB + cfg["ymid"], Q - 1, d_mid)[::-1]  # uniform when the gap is small
     sl = (0, P - 2, P + H - 4)
     segs = {}
     ring = {1: (H, S_FRONT, ("M", 14, 1)), 2: (M, S_TOP, ("M", 12, 4)), 3: (HA, S_REAR, ("M", 10, -3)),
@@ -135,9 +140,12 @@ def main():
     segs[9] = (C, HB, {1: ("F", col(X1, mid[:HB])) + (9, 1), 4: ("M", 8, 2), 2: ("M", 10, 4), 3: ("M", 4, -2, 9, 1)})
     segs[10] = (C, HA, {1: ("F", col(X1, mid[HB - 2:])) + (10, 1), 4: ("M", 9, 2), 2: ("M", 11, 4),
                         3: ("M", 3, -2, 10, 1)})
-    segs[11] = (C, Q, {1: ("F", col(X1, sd_[2])), 2: ("F", row(Y1, st_[2])), 4: ("M", 10, 2), 3: ("M", 12, 1)})
-    segs[12] = (M, Q, {2: ("F", row(Y1, st_[1])), 1: ("M", 11, 3), 3: ("M", 13, 1), 4: ("M", 2, 2)})
-    segs[13] = (A, Q, {2: ("F", row(Y1, st_[0])), 3: ("F", col(X0, sd_[2])), 1: ("M", 12, 3), 4: ("M", 14, 2)})
+    K11, K13 = (11, 1), (13, 3)  # the rows above the ring, likewise
+    segs[11] = (C, Q, {1: ("F", col(X1, sd_[2])) + K11, 2: ("F", row(Y1, st_[2])), 4: ("M", 10, 2),
+                       3: ("M", 12, 1) + K13})
+    segs[12] = (M, Q, {2: ("F", row(Y1, st_[1])), 1: ("M", 11, 3) + K11, 3: ("M", 13, 1) + K13, 4: ("M", 2, 2)})
+    segs[13] = (A, Q, {2: ("F", row(Y1, st_[0])), 3: ("F", col(X0, sd_[2])) + K13, 1: ("M", 12, 3) + K11,
+                       4: ("M", 14, 2)})
     segs[14] = (A, H, {3: ("F", col(X0, sd_[1])), 2: ("M", 13, 4), 4: ("M", 6, 2), 1: ("M", 1, 2)})
     write_deck(sys.argv[1], segs)
     n_pts = sum(il * jl for il, jl, _ in segs.values())

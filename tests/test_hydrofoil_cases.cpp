@@ -1,0 +1,147 @@
+// The lifting free-surface cases in cut-down form (issue 6, cases 1 and 2): the
+// translating hydrofoil (seed Figure 8) and Duncan's (1983) hydrofoil, both on the coarse
+// grid of the Duncan resolution study (0.04 m surface spacing, 2 117 points), and resuming
+// a lifting run from its checkpoint.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "case_harness.hpp"
+#include "commands.hpp"
+#include "segwave/coupling/free_surface.hpp"
+
+using namespace segwave;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path cases = fs::path(SEGWAVE_SOURCE_DIR) / "cases";
+const std::string coarse_deck = (cases / "duncan1983" / "resolution" / "coarse.inp").string();
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / ("hydrofoil_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path translating(const fs::path& dir, double end_time) {
+  return case_harness::case_variant(cases / "translating_hydrofoil" / "translating_hydrofoil.toml", dir,
+                                    "translating_" + std::to_string(end_time) + ".toml",
+                                    {{"input = ", "input = \"" + coarse_deck + "\""},
+                                     {"end_time = ", "end_time = " + std::to_string(end_time)},
+                                     {"output_every = ", "output_every = 20"}});
+}
+
+int run(const std::vector<std::string>& args, std::string* err_text = nullptr) {
+  std::ostringstream out, err;
+  const int status = app::run_segwave(args, out, err);
+  if (err_text) *err_text = err.str();
+  return status;
+}
+
+struct ForceRow {
+  double time, circulation, cl, cd;
+};
+std::vector<ForceRow> read_forces(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<ForceRow> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    if (v.size() == 8) rows.push_back({v[0], v[3], v[6], v[7]});
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(TranslatingHydrofoilCase, CutDownImpulsiveStartBuildsCirculationAndWaves) {
+  const fs::path dir = fresh("translating");
+  std::string err;
+  ASSERT_EQ(run({"run", translating(dir, 3.0).string(), "--out", (dir / "run").string()}, &err), 0) << err;
+  const auto j = case_harness::read_summary(dir / "run");
+  EXPECT_EQ(j["status"], "completed");
+  for (const char* f : {"free_surface.csv", "history.csv", "forces.csv", "grid.pvd", "checkpoint.txt"})
+    EXPECT_TRUE(fs::exists(dir / "run" / f)) << f;
+  const auto rows = read_forces(dir / "run" / "forces.csv");
+  ASSERT_EQ(rows.size(), j["steps"].get<std::size_t>() + 1);
+  // Stream +x, nose up: clockwise circulation; it grows without a reversal over the
+  // first second (Wagner-like build-up), towards the full case's -0.054 m^2/s.
+  EXPECT_EQ(rows.front().circulation, 0.0);
+  for (std::size_t k = 1; k < rows.size() && rows[k].time < 1.0; ++k)
+    EXPECT_LT(rows[k].circulation, rows[k - 1].circulation + 1e-12) << "t = " << rows[k].time;
+  // Kutta-Joukowski against the pressure lift at 3 s: the free surface adds its own part.
+  const double gamma = rows.back().circulation, cl = rows.back().cl;
+  const double cl_kj = -2 * gamma / (0.8 * 0.203);
+  std::printf("t = 3 s: Gamma %.5f, C_L %.4f (Kutta-Joukowski %.4f), C_D %.4f\n", gamma, cl, cl_kj, rows.back().cd);
+  EXPECT_NEAR(cl, cl_kj, 0.1 * cl_kj);
+}
+
+TEST(TranslatingHydrofoilCase, ResumedLiftingRunEqualsTheUninterruptedRun) {
+  const fs::path dir = fresh("resume");
+  ASSERT_EQ(run({"run", translating(dir, 0.6).string(), "--out", (dir / "full").string()}), 0);
+  ASSERT_EQ(run({"run", translating(dir, 0.3).string(), "--out", (dir / "half").string()}), 0);
+  std::string err;
+  ASSERT_EQ(run({"run", translating(dir, 0.6).string(), "--out", (dir / "resumed").string(), "--resume",
+                 (dir / "half" / "checkpoint.txt").string()},
+                &err),
+            0)
+      << err;
+  const auto a = coupling::read_checkpoint(dir / "full" / "checkpoint.txt");
+  const auto b = coupling::read_checkpoint(dir / "resumed" / "checkpoint.txt");
+  ASSERT_EQ(a.step, b.step);
+  ASSERT_EQ(a.wake_jump.size(), b.wake_jump.size());
+  ASSERT_FALSE(a.wake_jump.empty());
+  double d_eta = 0, d_phi = 0, d_wake = 0;
+  for (std::size_t k = 0; k < a.eta.size(); ++k) {
+    d_eta = std::max(d_eta, std::abs(a.eta[k] - b.eta[k]));
+    d_phi = std::max(d_phi, std::abs(a.phi_s[k] - b.phi_s[k]));
+  }
+  for (std::size_t k = 0; k < a.wake_jump.size(); ++k) d_wake = std::max(d_wake, std::abs(a.wake_jump[k] - b.wake_jump[k]));
+  std::printf("resume: max differences eta %.2e m, phi_s %.2e, wake %.2e m^2/s\n", d_eta, d_phi, d_wake);
+  // Only the grid's warm start differs (regenerated to 1e-7 m at every stage).
+  EXPECT_LT(d_eta, 1e-9);
+  EXPECT_LT(d_phi, 1e-9);
+  EXPECT_LT(d_wake, 1e-9);
+  EXPECT_NEAR(a.circulation, b.circulation, 1e-9);
+}
+
+TEST(DuncanCase, CutDownRunAgainstTheMeasuredProfile) {
+  // The coarse grid of the resolution study to 8 s (the full case: the medium grid to
+  // 12 s). Tolerances the full case beats (docs/validation.md: wavelength -10.0 %, first
+  // trough -12.4 %, wave height -9.0 % against Duncan's measurement); the coarse grid's
+  // waves are lower; at 8 s it gives wavelength -5.3 %, first trough -5.3 %, wave height
+  // -18.5 %: the train is not yet steady near the end of the window.
+  const fs::path dir = fresh("duncan");
+  const fs::path file = case_harness::case_variant(
+      cases / "duncan1983" / "resolution" / "coarse.toml", dir, "duncan_coarse.toml",
+      {{"input = ", "input = \"" + coarse_deck + "\""},
+       {"data = ", "data = \"" + (cases / "duncan1983" / "duncan1983_h21cm.txt").string() + "\""},
+       {"end_time = ", "end_time = 8.0"},
+       {"output_every = ", "output_every = 400"}});
+  std::string err;
+  ASSERT_EQ(run({"run", file.string(), "--out", (dir / "run").string()}, &err), 0) << err;
+  const auto j = case_harness::read_summary(dir / "run");
+  ASSERT_TRUE(j.contains("duncan")) << j.dump(2);
+  const auto& d = j["duncan"];
+  ASSERT_FALSE(d.contains("error")) << d.dump(2);
+  const double wl = d["relative_difference"]["wavelength"], tr = d["relative_difference"]["first_trough"];
+  const double h = d["computed"]["first_crest"].get<double>() - d["computed"]["first_trough"].get<double>();
+  const double h_measured = d["measured"]["first_crest"].get<double>() - d["measured"]["first_trough"].get<double>();
+  std::printf("Duncan, coarse, 8 s: wavelength %+.3f, first trough %+.3f, wave height %+.3f (relative)\n", wl, tr,
+              h / h_measured - 1);
+  EXPECT_NEAR(d["measured"]["wavelength"].get<double>(), 0.4095, 5e-4);
+  EXPECT_LT(std::abs(wl), 0.12);
+  EXPECT_LT(std::abs(tr), 0.15);
+  EXPECT_LT(std::abs(h / h_measured - 1), 0.25);
+  EXPECT_TRUE(fs::exists(dir / "run" / "duncan_profile.csv"));
+}

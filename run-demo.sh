@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing (Debian 12, as root), builds segwave in Release,
-# runs the seed's example grids and draws each with `segwave plot`, writing everything under
-# out/demo/<run>/. Idempotent (each run directory is rewritten); quick when already built.
+# runs the translating hydrofoil (the seed's Figure 8: a foil abruptly put in motion
+# beneath a free surface, the grid regenerated at every stage) and Duncan's (1983)
+# hydrofoil against the measured wave profile, then the seed's example grids, each drawn
+# with `segwave plot`, writing everything under out/demo/<run>/. Idempotent (each run
+# directory is rewritten); about 2 minutes on 2 cores when already built.
 set -euo pipefail
 cd "$(dirname "$0")"
 ./scripts/install-deps.sh
@@ -23,6 +26,17 @@ runs=(
   "tri_element|cases/tri_element/tri_element.inp|--title|Example 3: tri-element foil|--layout|$(cat cases/tri_element/tri_element_layout.txt)|--zoom|-0.4|2.0|-0.8|0.8"
 )
 pngs=()
+# The free-surface cases: `segwave run` writes summary.json, free_surface.csv, forces.csv,
+# history.csv, fields/*.vtm with grid.pvd (ParaView time series) and the PNGs.
+for c in translating_hydrofoil/translating_hydrofoil duncan1983/duncan1983; do
+  name=$(basename "$c")
+  rm -rf "${out:?}/$name"
+  echo "run-demo: segwave run cases/$c.toml --out $out/$name"
+  "$bin" run "cases/$c.toml" --out "$out/$name" | tail -n 6
+  for p in free_surface forces duncan_comparison; do
+    [[ -f "$out/$name/$p.png" ]] && pngs+=("$out/$name/$p.png")
+  done
+done
 for r in "${runs[@]}"; do
   IFS='|' read -r -a f <<<"$r"
   name=${f[0]}
@@ -38,5 +52,6 @@ for r in "${runs[@]}"; do
   fi
 done
 echo
-echo "run-demo: grids (grid.xyz Plot3D, grid.vtm for ParaView, quality.json) in $out/<run>/; pictures:"
+echo "run-demo: free-surface runs (summary.json, forces.csv, grid.pvd) and grids (grid.xyz Plot3D, grid.vtm for"
+echo "ParaView, quality.json) in $out/<run>/; pictures:"
 for p in "${pngs[@]}"; do echo "  $p"; done

@@ -441,7 +441,8 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
   if (!c.data_file.empty()) j["duncan"] = duncan_comparison(c, s, dir);
   std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
   const auto plot = postprocess::run_plot_script(
-      "plot_free_surface.py", {(dir / "free_surface.csv").string(), (dir / "free_surface.png").string()});
+      "plot_free_surface.py", {(dir / "free_surface.csv").string(), (dir / "free_surface.png").string(), "--title",
+                               c.file.stem().string() + ": free-surface profiles"});
   out << plot.message << "\n";
   if (!force_history.empty())
     out << postprocess::run_plot_script("plot_forces.py",

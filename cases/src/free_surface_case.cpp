@@ -124,7 +124,7 @@ nlohmann::json duncan_comparison(const FreeSurfaceCase& c, const coupling::FreeS
     j["compared_points"] = cmp.n_points;
     std::ofstream f(dir / "duncan_profile.csv");
     f << "x_shifted,eta\n" << std::setprecision(10);
-    for (std::size_t a = 0; a < xs.size(); ++a) f << xs[a] + cmp.shift << ',' << es[a] << '\n';
+    for (std::size_t a = 0; a < s.x.size(); ++a) f << s.x[a] + cmp.shift << ',' << s.eta[a] << '\n';
   } catch (const Error& e) {
     j["error"] = std::string("no comparison: ") + e.what();
   }

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Computed steady wave profile behind the hydrofoil against Duncan's (1983) measurement.
 
-usage: plot_duncan.py duncan_profile.csv measured.txt out.png data_unit
+usage: plot_duncan.py duncan_profile.csv measured.txt out.png data_unit [LABEL=other.csv ...]
   duncan_profile.csv: x_shifted (m, computed x plus the shift that aligns the first
-  troughs), eta (m); measured.txt: x, eta in data_unit metres (comment lines '#').
+  troughs), eta (m); measured.txt: x, eta in data_unit metres (comment lines '#');
+  further LABEL=file.csv profiles (e.g. other resolutions) are drawn beside it.
 """
 import csv
 import sys
@@ -15,15 +16,21 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def main():
-    if len(sys.argv) != 5:
+    if len(sys.argv) < 5:
         print(__doc__)
         return 2
     unit = float(sys.argv[4])
-    xc, ec = [], []
-    with open(sys.argv[1]) as f:
-        for row in csv.DictReader(f):
-            xc.append(float(row["x_shifted"]) * 100)
-            ec.append(float(row["eta"]) * 100)
+
+    def profile(path):
+        xs, es = [], []
+        with open(path) as f:
+            for row in csv.DictReader(f):
+                xs.append(float(row["x_shifted"]) * 100)
+                es.append(float(row["eta"]) * 100)
+        return xs, es
+
+    xc, ec = profile(sys.argv[1])
+    others = [(a.split("=", 1)[0], profile(a.split("=", 1)[1])) for a in sys.argv[5:]]
     xm, em = [], []
     with open(sys.argv[2]) as f:
         for line in f:
@@ -35,6 +42,9 @@ def main():
     lo, hi = min(xm) - 20, max(xm) + 20
     sel = [(x, e) for x, e in zip(xc, ec) if lo <= x <= hi]
     ax.plot([p[0] for p in sel], [p[1] for p in sel], "k-", lw=1.2, label="segwave (aligned on the first trough)")
+    for (label, (xo, eo)), style in zip(others, ["--", ":", "-."]):
+        sel_o = [(x, e) for x, e in zip(xo, eo) if lo <= x <= hi]
+        ax.plot([p[0] for p in sel_o], [p[1] for p in sel_o], style, color="0.4", lw=1, label=label)
     ax.plot(xm, em, "o", ms=3, mfc="none", color="tab:red", label="Duncan (1983), measured")
     ax.axhline(0, color="0.7", lw=0.5)
     ax.set_xlabel("x (cm, measurement's origin)")

@@ -70,3 +70,16 @@ TEST(WaveMetrics, TooFewCrossingsIsAClearError) {
   EXPECT_THROW(wave_metrics({0, 1, 2, 3}, {1, 1, -1, -1}), segwave::Error);
   EXPECT_THROW(wave_metrics({0, 2, 1}, {1, -1, 1}), segwave::Error);
 }
+
+TEST(WaveMetrics, TrainHeightOfASinusoidIgnoresRipples) {
+  // eta = A sin(k x) + a grid-scale ripple: the mean crest-to-trough height is 2 A.
+  std::vector<double> x, eta;
+  const double A = 0.02, k = 2 * std::numbers::pi / 0.4;
+  for (int i = 0; i <= 400; ++i) {
+    x.push_back(0.005 * i);
+    eta.push_back(A * std::sin(k * x.back()) + 2e-4 * ((i % 2) ? 1.0 : -1.0) * (i % 40 == 7 ? 1.0 : 0.0));
+  }
+  const auto h = segwave::postprocess::train_height(x, eta, 0.05);
+  EXPECT_NEAR(h.mean, 2 * A, 1e-3 * 2 * A);
+  EXPECT_EQ(h.n_heights, 9);  // 10 extrema in 5 wavelengths
+}

@@ -436,6 +436,23 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
       if (c.linear_amplitude > 0)  // linear theory: R / rho = g A^2 / 4 (energy flux of the train)
         j["linear_wave_resistance_per_rho"] = c.parameters.gravity * c.linear_amplitude * c.linear_amplitude / 4;
     }
+    if (c.window_end > c.window_begin) {
+      // The wave resistance from the train's energy flux, R / rho = g A^2 / 4 (deep water,
+      // A = H / 2, H the mean crest-to-trough height in the window): a check of the
+      // pressure drag independent of the body's surface resolution.
+      std::vector<double> xs, es;
+      for (std::size_t a = 0; a < s.x.size(); ++a)
+        if (s.x[a] >= c.window_begin && s.x[a] <= c.window_end) xs.push_back(s.x[a]), es.push_back(s.eta[a]);
+      try {
+        const double lambda0 = 2 * std::numbers::pi * c.speed * c.speed / c.parameters.gravity;
+        const auto h = postprocess::train_height(xs, es, 0.2 * lambda0);
+        const double r = c.parameters.gravity * h.mean * h.mean / 16;
+        j["train"] = {{"mean_height", h.mean}, {"heights", h.n_heights}, {"wave_resistance_per_rho", r},
+                      {"wave_resistance_coefficient", r / q_ref}};
+      } catch (const Error&) {
+        // no train in the window yet
+      }
+    }
     j["chord"] = c.chord;
   }
   if (!c.data_file.empty()) j["duncan"] = duncan_comparison(c, s, dir);

@@ -66,6 +66,35 @@ WaveMetrics wave_metrics(const std::vector<double>& x, const std::vector<double>
   return m;
 }
 
+TrainHeight train_height(const std::vector<double>& x, const std::vector<double>& eta, double min_separation) {
+  SEGWAVE_REQUIRE(x.size() == eta.size() && x.size() >= 3, "train_height: need matching x and eta, 3 or more points");
+  std::vector<double> xe, fe;
+  std::vector<bool> is_max;
+  for (std::size_t k = 1; k + 1 < x.size(); ++k) {
+    const double a = eta[k] - eta[k - 1], b = eta[k + 1] - eta[k];
+    if (!(a * b < 0)) continue;
+    const bool maximum = a > 0;
+    double xv = 0, fv = 0;
+    parabolic_extremum(x, eta, k, xv, fv);
+    if (!xe.empty() && (xv - xe.back() < min_separation || is_max.back() == maximum)) {
+      // a ripple: keep the larger excursion of the same kind, drop a too-close opposite one
+      if (is_max.back() == maximum) {
+        if (maximum ? fv > fe.back() : fv < fe.back()) xe.back() = xv, fe.back() = fv;
+      } else {
+        xe.pop_back(), fe.pop_back(), is_max.pop_back();
+      }
+      continue;
+    }
+    xe.push_back(xv), fe.push_back(fv), is_max.push_back(maximum);
+  }
+  SEGWAVE_REQUIRE(xe.size() >= 2, "train_height: " << xe.size() << " extrema; no wave train");
+  TrainHeight h;
+  for (std::size_t k = 0; k + 1 < fe.size(); ++k) h.mean += std::abs(fe[k + 1] - fe[k]);
+  h.n_heights = static_cast<int>(fe.size()) - 1;
+  h.mean /= h.n_heights;
+  return h;
+}
+
 ProfileComparison compare_profiles(const std::vector<double>& xc, const std::vector<double>& ec,
                                    const std::vector<double>& xm, const std::vector<double>& em, double from_c,
                                    double from_m) {

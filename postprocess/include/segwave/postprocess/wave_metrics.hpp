@@ -20,6 +20,16 @@ struct WaveMetrics {
 WaveMetrics wave_metrics(const std::vector<double>& x, const std::vector<double>& eta, double x_from = -1e300,
                          double noise = 0.0);
 
+/// Mean crest-to-trough height of a wave train: the mean of |eta_k+1 - eta_k| over the
+/// successive local extrema (parabolic vertices) of the profile, extrema closer than
+/// min_separation in x merged (grid-scale ripples), and how many heights were averaged.
+/// Throws segwave::Error if there are fewer than 2 extrema.
+struct TrainHeight {
+  double mean = 0.0;
+  int n_heights = 0;
+};
+TrainHeight train_height(const std::vector<double>& x, const std::vector<double>& eta, double min_separation);
+
 struct ProfileComparison {
   double shift = 0.0;           ///< added to the computed x so that the first troughs coincide
   double rms_difference = 0.0;  ///< over the measured points inside the computed range

@@ -45,7 +45,7 @@ TEST(StandingWaveTankCase, CutDownRunMatchesLinearDispersionAndKeepsEnergy) {
       << err.str();
   const auto j = summary(dir / "run");
   EXPECT_EQ(j["status"], "completed");
-  // The full 20 s case gives 9.0e-4 and 6.1e-5 (README); 3.4 periods must not be worse
+  // The full 20-period case gives 9.4e-4 and 6.8e-5 (README); 3.4 periods must not be worse
   // than these bounds.
   EXPECT_LT(std::abs(j["period_relative_error"].get<double>()), 1.5e-3);
   EXPECT_LT(j["energy_max_relative_deviation"].get<double>(), 1e-4);

@@ -370,6 +370,8 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
   j["dt"] = dt;
   j["stations"] = s.x.size();
   j["grid_points"] = solver.grid().linking().n_points();
+  j["unknowns"] = solver.n_unknowns();
+  j["wake_points"] = solver.n_wake_points();
   j["runtime_seconds"] = runtime;
   const auto& tm = solver.timing();
   j["timing"] = {{"stages", tm.stages},

@@ -65,6 +65,8 @@ class FlowSurfaceSolver : public SurfaceSolver {
   /// The body loop of the last solve (empty points if there is no body).
   const flow::BodySurface& body_surface() const { return body_; }
   bool lifting() const { return !options_.wake.empty(); }
+  /// Unknowns of the Laplace system (points not on the free surface).
+  int n_unknowns() const { return laplace_->n_unknowns(); }
   /// Number of points of the wake cut (the size of FreeSurfaceState::wake_jump).
   int n_wake_points() const { return static_cast<int>(wake_points_.size()); }
   /// Counters for the benchmark: stages solved, grid iterations, seconds per part.

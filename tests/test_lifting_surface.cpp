@@ -48,7 +48,7 @@ FreeSurfaceState still(const FlowSurfaceSolver& solver) {
 // R. T. Jones's approximation of Wagner's function, s = 2 U t / c semichords travelled.
 double wagner(double s) { return 1.0 - 0.165 * std::exp(-0.0455 * s) - 0.335 * std::exp(-0.3 * s); }
 
-TEST(LiftingSurface, CirculationAfterAnImpulsiveStartFollowsWagner) {
+TEST(LiftingSurface, LiftAfterAnImpulsiveStartFollowsWagner) {
   FlowSurfaceSolver solver = deep_solver();
   ASSERT_TRUE(solver.lifting());
   // The steady circulation on the same grid and surface: one stage lasting 1e6 s carries
@@ -62,6 +62,7 @@ TEST(LiftingSurface, CirculationAfterAnImpulsiveStartFollowsWagner) {
   const double cl_kj = -2.0 * gamma_steady / (U * chord);
   std::printf("steady: Gamma %.6f m^2/s, Kutta-Joukowski C_L %.4f\n", gamma_steady, cl_kj);
   EXPECT_NEAR(cl_kj, 0.60, 0.05);  // NACA 0012 at 5 deg, unbounded: 0.603 (docs/flow.md)
+  double lift_steady = 0.0;
   {
     // The steady state as the start of a step: the pressure forces (phi_t = 0 at the first
     // sample) against Kutta-Joukowski, and no drag in a steady flow without waves.
@@ -79,46 +80,54 @@ TEST(LiftingSurface, CirculationAfterAnImpulsiveStartFollowsWagner) {
     // (measured; the leading-edge suction is under-resolved): the wave resistance of the
     // hydrofoil cases carries this error (docs/validation.md).
     EXPECT_LT(std::abs(cd), 0.012);
+    lift_steady = f.lift;
   }
 
-  // Impulsive start: the wake carried with the stream, one solve per step.
+  // Impulsive start: per step one stage from the step's start to its end (the wake
+  // carried, the circulation from the Kutta condition), then the step's end solved as
+  // the next step's start, where the forces are evaluated (phi_t by BDF2 from the
+  // earlier step starts).
   s = still(solver);
-  const int per = 40;                 // steps per chord travelled: 0.05 semichords per step
-  const double dt = chord / (per * U);  // (160 changes the ratios below by < 0.004)
-  std::vector<double> t_out, ratio;
+  const int per = 40;                   // steps per chord travelled: 0.05 semichords per step
+  const double dt = chord / (per * U);  // (160 changes the ratios below by < 0.01)
+  std::vector<double> t_out, lift_ratio, gamma_ratio;
   for (int n = 0; n < 10 * per; ++n) {
     s.wake_time = n * dt;
     s.time = (n + 1) * dt;
+    s.wake_jump = solver.solve(s, U).wake_jump;
+    s.wake_time = s.time;
     const auto f = solver.solve(s, U);
-    s.wake_jump = f.wake_jump;
+    ASSERT_TRUE(f.has_forces);
     // Kelvin: nothing has reached the downstream end yet (the start is 0.1 m from the
     // trailing edge at most 2 m in 400 steps; the cut is 4.9 m long; the interpolation
     // smears the front, so not exactly 0)
     ASSERT_LT(std::abs(f.wake_jump.back()), 1e-12 * std::abs(gamma_steady));
     t_out.push_back(s.time);
-    ratio.push_back(f.circulation / gamma_steady);
+    lift_ratio.push_back(f.lift / lift_steady);
+    gamma_ratio.push_back(f.circulation / gamma_steady);
   }
-  // Measured (this grid; the finer ones of docs/coupling.md agree to 0.01): the
-  // circulation lags Wagner's flat-plate function early on (0.21 instead of 0.51 after
-  // 0.05 semichords, 0.50 instead of 0.59 after 1) and joins it as the starting vortex
-  // leaves: the difference shrinks monotonically and is below 0.02 from 10 semichords.
-  double previous = -1.0;
-  for (const double sc : {0.05, 0.25, 1.0, 2.0, 5.0, 10.0, 20.0}) {
+  // Wagner's function is the circulatory LIFT after the start (the bound circulation
+  // itself starts from 0: the starting vortex sits at the trailing edge). Measured
+  // (converged in time: 160 steps per chord change these by < 0.006): the lift leads
+  // Wagner early (0.69 against 0.53 at s = 0.25, 0.67 against 0.59 at 1, 0.71 against
+  // 0.67 at 2) and agrees within 0.02 from s = 5; the circulation lags (0.34, 0.50,
+  // 0.61). Asserted: the agreement from s = 5, the lead before.
+  for (const double sc : {0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0}) {
     const auto k = static_cast<std::size_t>(std::lround(sc * chord / (2 * U) / dt)) - 1;
     const double s_k = 2 * U * t_out[k] / chord;
-    const double diff = ratio[k] - wagner(s_k);
-    std::printf("s = %5.2f: Gamma / Gamma_steady %.4f, Wagner %.4f, difference %+.4f\n", s_k, ratio[k], wagner(s_k),
-                diff);
-    EXPECT_LT(diff, 0.0) << "at s = " << s_k;  // the lag: below Wagner throughout ...
-    EXPECT_GT(diff, previous) << "at s = " << s_k;  // ... by less and less
-    if (sc >= 10.0) {
-      EXPECT_NEAR(ratio[k], wagner(s_k), 0.02) << "at s = " << s_k;
+    std::printf("s = %5.2f: L / L_steady %.4f, Wagner %.4f, difference %+.4f (Gamma / Gamma_steady %.4f)\n", s_k,
+                lift_ratio[k], wagner(s_k), lift_ratio[k] - wagner(s_k), gamma_ratio[k]);
+    if (sc >= 5.0) {
+      EXPECT_NEAR(lift_ratio[k], wagner(s_k), 0.02) << "at s = " << s_k;
+    } else {
+      EXPECT_GT(lift_ratio[k], wagner(s_k)) << "at s = " << s_k;
+      EXPECT_LT(lift_ratio[k], wagner(s_k) + 0.2) << "at s = " << s_k;
     }
-    previous = diff;
   }
-  // Circulation grows monotonically towards the steady value (no overshoot at depth).
-  for (std::size_t k = 1; k < ratio.size(); ++k) EXPECT_GE(ratio[k], ratio[k - 1] - 1e-9) << "step " << k;
-  EXPECT_LT(ratio.back(), 1.0);
+  // The circulation grows monotonically towards the steady value (no overshoot at depth).
+  for (std::size_t k = 1; k < gamma_ratio.size(); ++k)
+    EXPECT_GE(gamma_ratio[k], gamma_ratio[k - 1] - 1e-9) << "step " << k;
+  EXPECT_LT(gamma_ratio.back(), 1.0);
 }
 
 }  // namespace

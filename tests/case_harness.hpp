@@ -28,6 +28,14 @@ inline fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
+/// An empty directory build/test_output/<name> (removed and recreated).
+inline fs::path test_output_dir(const std::string& name) {
+  const fs::path d = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
 struct CaseRun {
   int status = -1;
   std::string out, err;

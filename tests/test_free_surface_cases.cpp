@@ -19,12 +19,7 @@ namespace {
 
 const fs::path case_dir = fs::path(SEGWAVE_SOURCE_DIR) / "cases" / "standing_wave_tank";
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / ("fs_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh(const std::string& name) { return case_harness::test_output_dir("fs_" + name); }
 
 // The committed case with end_time replaced and the grid input made absolute.
 fs::path tank_case(const fs::path& dir, double end_time) {

@@ -23,12 +23,7 @@ namespace {
 const fs::path cases = fs::path(SEGWAVE_SOURCE_DIR) / "cases";
 const std::string coarse_deck = (cases / "duncan1983" / "resolution" / "coarse.inp").string();
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / ("hydrofoil_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh(const std::string& name) { return case_harness::test_output_dir("hydrofoil_" + name); }
 
 fs::path translating(const fs::path& dir, double end_time) {
   return case_harness::case_variant(cases / "translating_hydrofoil" / "translating_hydrofoil.toml", dir,

@@ -2,6 +2,7 @@
 // measured profile read from the case directory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -69,4 +70,43 @@ TEST(WaveMetrics, DuncanMeasuredProfile) {
 TEST(WaveMetrics, TooFewCrossingsIsAClearError) {
   EXPECT_THROW(wave_metrics({0, 1, 2, 3}, {1, 1, -1, -1}), segwave::Error);
   EXPECT_THROW(wave_metrics({0, 2, 1}, {1, -1, 1}), segwave::Error);
+}
+
+TEST(WaveMetrics, SinusoidFitRecoversAmplitudeWavenumberAndPhaseUnderNoiseAndALongWave) {
+  // eta = 0.2 + 0.05 x + A sin(k x + p) + a long wave (k/4) + saw-tooth noise at 1/4 of A:
+  // the fit takes up the level, the slope and most of the long wave; half the largest
+  // crest-to-trough height of the same samples is biased high by the noise.
+  const double A = 1.0e-3, k = 15.3, p = 0.7;
+  std::vector<double> x, eta;
+  for (int j = 0; j <= 80; ++j) {
+    x.push_back(0.6 + 0.02 * j);
+    const double xx = x.back();
+    eta.push_back(2e-4 + 5e-5 * xx + A * std::sin(k * xx + p) + 0.1 * A * std::cos(0.25 * k * xx) +
+                  0.25 * A * (j % 2 == 0 ? 1.0 : -1.0));
+  }
+  const SinusoidFit f = fit_sinusoid(x, eta, 0.7 * k, 1.3 * k);
+  EXPECT_NEAR(f.amplitude / A, 1.0, 0.03);
+  EXPECT_NEAR(f.wavenumber / k, 1.0, 0.005);
+  EXPECT_NEAR(std::remainder(f.phase - p, 2 * std::numbers::pi), 0.0, 0.05);
+  EXPECT_NEAR(f.rms_residual / A, 0.25, 0.03);  // what remains is the saw-tooth
+  double half_height = 0.0;
+  for (std::size_t a = 0; a < x.size(); ++a)
+    for (std::size_t b = a; b < x.size() && x[b] - x[a] < 0.6 * 2 * std::numbers::pi / k; ++b)
+      half_height = std::max(half_height, 0.5 * std::abs(eta[a] - eta[b]));
+  EXPECT_GT(half_height / A, 1.2);
+
+  // A clean sinusoid: exact to round-off.
+  for (std::size_t j = 0; j < x.size(); ++j) eta[j] = A * std::sin(k * x[j] + p);
+  const SinusoidFit g = fit_sinusoid(x, eta, 0.7 * k, 1.3 * k);
+  EXPECT_NEAR(g.amplitude, A, 1e-9);
+  EXPECT_NEAR(g.wavenumber, k, 1e-6);
+  EXPECT_LT(g.rms_residual, 1e-10);
+}
+
+TEST(WaveMetrics, SinusoidFitRejectsTooFewSamplesAndABadRange) {
+  const std::vector<double> x = {0, 1, 2, 3, 4, 5, 6, 7}, e = {0, 1, 0, -1, 0, 1, 0, -1};
+  EXPECT_NO_THROW(fit_sinusoid(x, e, 1.0, 2.0));
+  EXPECT_THROW(fit_sinusoid({0, 1, 2}, {0, 1, 0}, 1.0, 2.0), segwave::Error);
+  EXPECT_THROW(fit_sinusoid(x, e, 2.0, 1.0), segwave::Error);
+  EXPECT_THROW(fit_sinusoid(x, e, 0.0, 1.0), segwave::Error);
 }

@@ -311,25 +311,24 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
     }
   }
   if (c.linear_amplitude > 0) {
-    // Downstream amplitude: half the largest crest-to-following-trough height in the window.
-    double best = 0.0;
-    std::size_t k = 0;
-    while (k < s.x.size() && s.x[k] < c.window_begin) ++k;
-    for (std::size_t a = k; a < s.x.size() && s.x[a] <= c.window_end; ++a)
-      for (std::size_t b = a; b < s.x.size() && s.x[b] <= c.window_end && s.x[b] - s.x[a] < 0.6 * (2 * std::numbers::pi * c.speed * c.speed / c.parameters.gravity); ++b)
-        best = std::max(best, std::abs(s.eta[a] - s.eta[b]));
-    j["downstream_amplitude"] = 0.5 * best;
+    // Downstream amplitude and wavelength: a least-squares sinusoid (with a mean level and
+    // a slope) over the window, its wavenumber the best within 0.7 to 1.3 k0
+    // (postprocess::fit_sinusoid; half the largest crest-to-trough height is biased high
+    // by any noise or modulation of the train).
+    const double k0 = c.parameters.gravity / (c.speed * c.speed);
     j["linear_amplitude"] = c.linear_amplitude;
-    j["amplitude_relative_difference"] = 0.5 * best / c.linear_amplitude - 1.0;
+    j["linear_wavelength"] = 2 * std::numbers::pi / k0;
+    std::vector<double> xs, es;
+    for (std::size_t a = 0; a < s.x.size(); ++a)
+      if (s.x[a] >= c.window_begin && s.x[a] <= c.window_end) xs.push_back(s.x[a]), es.push_back(s.eta[a]);
     try {
-      std::vector<double> xs, es;
-      for (std::size_t a = 0; a < s.x.size(); ++a)
-        if (s.x[a] >= c.window_begin && s.x[a] <= c.window_end) xs.push_back(s.x[a]), es.push_back(s.eta[a]);
-      const auto m = postprocess::wave_metrics(xs, es);
-      j["wavelength"] = m.wavelength;
-      j["linear_wavelength"] = 2 * std::numbers::pi * c.speed * c.speed / c.parameters.gravity;
+      const auto f = postprocess::fit_sinusoid(xs, es, 0.7 * k0, 1.3 * k0);
+      j["downstream_amplitude"] = f.amplitude;
+      j["amplitude_relative_difference"] = f.amplitude / c.linear_amplitude - 1.0;
+      j["wavelength"] = 2 * std::numbers::pi / f.wavenumber;
+      j["fit_rms_residual"] = f.rms_residual;
     } catch (const Error&) {
-      // no wave train in the window: leave the wavelength out
+      // fewer than 8 stations in the window: no measurement
     }
   }
   std::ofstream(dir / "summary.json") << j.dump(2) << "\n";

@@ -31,7 +31,8 @@ struct FreeSurfaceCase {
   /// [reference] kind = "standing_wave" (computed, not given); 0 otherwise.
   double linear_period = 0.0;
   /// [reference] kind = "cylinder": linear downstream amplitude 4 pi k0 a^2 exp(-k0 h),
-  /// k0 = g / U0^2, measured as half the largest trough-to-crest height in the window.
+  /// k0 = g / U0^2; the summary's downstream amplitude is a least-squares sinusoid over
+  /// the window (postprocess::fit_sinusoid).
   double linear_amplitude = 0.0;
   double window_begin = 0.0, window_end = 0.0;
 };

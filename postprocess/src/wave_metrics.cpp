@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "segwave/grid/error.hpp"
 
@@ -24,7 +25,81 @@ void parabolic_extremum(const std::vector<double>& x, const std::vector<double>&
   fe = c - b * b / (4 * a);
 }
 
+// Linear least squares on (cos kx, sin kx, 1, x - xm) for a fixed k: the 4 x 4 normal
+// equations by Gaussian elimination with partial pivoting. Returns the sum of squared
+// residuals; c gets the coefficients.
+double linear_fit(const std::vector<double>& x, const std::vector<double>& f, double k, double xm, double c[4]) {
+  double A[4][5] = {};
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    const double b[4] = {std::cos(k * x[j]), std::sin(k * x[j]), 1.0, x[j] - xm};
+    for (int r = 0; r < 4; ++r) {
+      for (int q = 0; q < 4; ++q) A[r][q] += b[r] * b[q];
+      A[r][4] += b[r] * f[j];
+    }
+  }
+  for (int col = 0; col < 4; ++col) {
+    int piv = col;
+    for (int r = col + 1; r < 4; ++r)
+      if (std::abs(A[r][col]) > std::abs(A[piv][col])) piv = r;
+    for (int q = 0; q < 5; ++q) std::swap(A[col][q], A[piv][q]);
+    SEGWAVE_REQUIRE(A[col][col] != 0.0, "fit_sinusoid: singular normal equations (k = " << k << ")");
+    for (int r = col + 1; r < 4; ++r) {
+      const double m = A[r][col] / A[col][col];
+      for (int q = col; q < 5; ++q) A[r][q] -= m * A[col][q];
+    }
+  }
+  for (int r = 3; r >= 0; --r) {
+    double v = A[r][4];
+    for (int q = r + 1; q < 4; ++q) v -= A[r][q] * c[q];
+    c[r] = v / A[r][r];
+  }
+  double ss = 0.0;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    const double r = c[0] * std::cos(k * x[j]) + c[1] * std::sin(k * x[j]) + c[2] + c[3] * (x[j] - xm) - f[j];
+    ss += r * r;
+  }
+  return ss;
+}
+
 }  // namespace
+
+SinusoidFit fit_sinusoid(const std::vector<double>& x, const std::vector<double>& eta, double k_min, double k_max) {
+  SEGWAVE_REQUIRE(x.size() == eta.size() && x.size() >= 8,
+                  "fit_sinusoid: need matching x and eta, 8 or more samples (got " << x.size() << ")");
+  SEGWAVE_REQUIRE(k_min > 0 && k_max > k_min, "fit_sinusoid: need 0 < k_min < k_max (got " << k_min << ", " << k_max << ")");
+  const double xm = 0.5 * (x.front() + x.back());
+  double c[4];
+  auto residual = [&](double k) { return linear_fit(x, eta, k, xm, c); };
+  constexpr int n_scan = 400;
+  double best_k = k_min, best = residual(k_min);
+  for (int i = 1; i <= n_scan; ++i) {
+    const double k = k_min + (k_max - k_min) * i / n_scan;
+    const double r = residual(k);
+    if (r < best) best = r, best_k = k;
+  }
+  // Golden section on the bracket around the best scanned value.
+  const double h = (k_max - k_min) / n_scan;
+  double a = std::max(k_min, best_k - h), b = std::min(k_max, best_k + h);
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double k1 = b - g * (b - a), k2 = a + g * (b - a), r1 = residual(k1), r2 = residual(k2);
+  for (int it = 0; it < 60 && b - a > 1e-12 * best_k; ++it) {
+    if (r1 < r2) {
+      b = k2, k2 = k1, r2 = r1, k1 = b - g * (b - a), r1 = residual(k1);
+    } else {
+      a = k1, k1 = k2, r1 = r2, k2 = a + g * (b - a), r2 = residual(k2);
+    }
+  }
+  SinusoidFit fit;
+  fit.wavenumber = 0.5 * (a + b);
+  const double ss = residual(fit.wavenumber);  // also sets c
+  // c0 cos kx + c1 sin kx = A sin(kx + p): A cos p = c1, A sin p = c0.
+  fit.amplitude = std::hypot(c[0], c[1]);
+  fit.phase = std::atan2(c[0], c[1]);
+  fit.offset = c[2];
+  fit.slope = c[3];
+  fit.rms_residual = std::sqrt(ss / static_cast<double>(x.size()));
+  return fit;
+}
 
 WaveMetrics wave_metrics(const std::vector<double>& x, const std::vector<double>& eta, double x_from, double noise) {
   SEGWAVE_REQUIRE(x.size() == eta.size() && x.size() >= 3, "wave_metrics: need matching x and eta, 3 or more points");

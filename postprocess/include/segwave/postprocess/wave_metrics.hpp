@@ -20,6 +20,23 @@ struct WaveMetrics {
 WaveMetrics wave_metrics(const std::vector<double>& x, const std::vector<double>& eta, double x_from = -1e300,
                          double noise = 0.0);
 
+/// Least-squares fit eta ~ offset + slope (x - x_mid) + amplitude sin(wavenumber x + phase),
+/// x_mid = (x.front() + x.back()) / 2,
+/// over all the samples, the wavenumber the best in [k_min, k_max] (a scan of 400
+/// values, then golden-section refinement of the residual). Unlike half the largest
+/// crest-to-trough height, it is not biased high by noise or a modulation of the train;
+/// the offset and slope take up a mean level and a long wave across the window.
+struct SinusoidFit {
+  double amplitude = 0.0;   ///< >= 0
+  double wavenumber = 0.0;  ///< 2 pi / wavelength
+  double phase = 0.0;       ///< radians
+  double offset = 0.0, slope = 0.0;
+  double rms_residual = 0.0;  ///< of the fit over the samples
+};
+
+/// Throws segwave::Error on fewer than 8 samples, mismatched sizes or 0 < k_min < k_max violated.
+SinusoidFit fit_sinusoid(const std::vector<double>& x, const std::vector<double>& eta, double k_min, double k_max);
+
 struct ProfileComparison {
   double shift = 0.0;           ///< added to the computed x so that the first troughs coincide
   double rms_difference = 0.0;  ///< over the measured points inside the computed range

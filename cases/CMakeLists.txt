@@ -10,3 +10,8 @@ target_link_libraries(segwave_app PUBLIC segwave::grid segwave::coupling segwave
 
 add_executable(segwave src/main.cpp)
 target_link_libraries(segwave PRIVATE segwave::app segwave_options)
+
+# Diagnostic of the submerged-cylinder case (cases/submerged_cylinder/README.md): dumps
+# the discrete linear operators of a free-surface case for linear_steady.py.
+add_executable(segwave_dtn_dump ${CMAKE_CURRENT_SOURCE_DIR}/submerged_cylinder/linear/dtn_dump.cpp)
+target_link_libraries(segwave_dtn_dump PRIVATE segwave::app segwave_options)

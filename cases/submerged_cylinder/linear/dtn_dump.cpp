@@ -1,0 +1,88 @@
+// segwave_dtn_dump CASE.toml OUT.txt -- the discrete linear operators of a free-surface
+// case on its still-water grid (eta = 0), for the linear steady analysis of
+// cases/submerged_cylinder/linear/linear_steady.py:
+//   line 1: n (stations); line 2: the stations' x;
+//   line 3: w_b, W at the stations for phi_s = 0 and U = 1 (the body condition alone);
+//   then n lines, line j: W for phi_s = e_j and U = 0 (column j of the Dirichlet-to-
+//   Neumann matrix S).
+// W is computed as FlowSurfaceSolver::solve does at eta = 0: the variationally
+// consistent flux R = K phi at the surface points over the lumped arc length. One
+// factorisation, right-hand sides in batches.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "free_surface_case.hpp"
+#include "segwave/coupling/moving_grid.hpp"
+#include "segwave/flow/laplace.hpp"
+
+using namespace segwave;
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::cerr << "usage: segwave_dtn_dump CASE.toml OUT.txt\n";
+    return 2;
+  }
+  try {
+    const app::FreeSurfaceCase c = app::read_free_surface_case(argv[1]);
+    coupling::MovingGrid grid(c.spec, c.flow.surface, c.flow.generation);
+    const grid::Linking& L = grid.linking();
+    flow::SideConditions bc = flow::all_neumann(L);
+    for (const auto& s : c.flow.surface) bc[s.segment - 1][grid::side_index(s.side)] = flow::BcType::Dirichlet;
+    flow::LaplaceSolver laplace(L, bc);
+    const auto& edges = laplace.boundary_edges();
+    std::vector<char> body;
+    for (const auto& e : edges) {
+      bool b = false;
+      for (const auto& s : c.flow.body) b = b || (e.segment == s.segment - 1 && e.side == s.side);
+      body.push_back(b);
+    }
+    const grid::Coordinates& xy = grid.coordinates();
+    laplace.assemble(xy);
+    const std::vector<int>& ids = grid.station_points();
+    const std::size_t n = ids.size();
+    std::vector<double> m(n, 0.0);
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      const double len = std::hypot(xy.x[ids[k + 1]] - xy.x[ids[k]], xy.y[ids[k + 1]] - xy.y[ids[k]]);
+      m[k] += 0.5 * len;
+      m[k + 1] += 0.5 * len;
+    }
+    std::ofstream out(argv[2]);
+    out << std::setprecision(17) << n << "\n";
+    for (double x : grid.stations()) out << x << " ";
+    out << "\n";
+    auto write_w = [&](const std::vector<double>& phi) {
+      const std::vector<double> R = laplace.reaction(phi);
+      for (std::size_t k = 0; k < n; ++k) out << R[ids[k]] / m[k] << " ";
+      out << "\n";
+    };
+    flow::LaplaceData forced;
+    forced.dirichlet.assign(xy.x.size(), 0.0);
+    forced.flux = [&](const flow::BoundaryEdge& e, double, double) {
+      return body[static_cast<std::size_t>(&e - edges.data())] ? -e.nx : 0.0;
+    };
+    write_w(laplace.solve(forced));
+    constexpr std::size_t batch_size = 64;
+    for (std::size_t j0 = 0; j0 < n; j0 += batch_size) {
+      std::vector<flow::LaplaceData> batch;
+      for (std::size_t j = j0; j < std::min(n, j0 + batch_size); ++j) {
+        flow::LaplaceData d;
+        d.dirichlet.assign(xy.x.size(), 0.0);
+        d.dirichlet[ids[j]] = 1.0;
+        batch.push_back(std::move(d));
+      }
+      for (const auto& phi : laplace.solve(batch)) write_w(phi);
+    }
+    if (!out.good()) {
+      std::cerr << "segwave_dtn_dump: error writing " << argv[2] << "\n";
+      return 1;
+    }
+    std::cerr << n << " stations, " << L.n_points() << " grid points\n";
+  } catch (const std::exception& e) {
+    std::cerr << "segwave_dtn_dump: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -199,7 +199,7 @@ SurfaceFlow FlowSurfaceSolver::solve(const FreeSurfaceState& state, double U) {
   out.wake_jump = std::move(jump);
   if (!body_pieces_.empty()) {
     body_ = flow::body_surface(*laplace_, xy, phi_, jumps_, body_pieces_, U, options_.sharp_trailing_edge);
-    out.circulation = gamma_te * body_.orientation;
+    out.circulation = lifting() ? gamma_te * body_.orientation : 0.0;
     if (state.time == state.wake_time) forces(state.time, out);
   }
   timing_.solve_seconds += seconds_since(t0);

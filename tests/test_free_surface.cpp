@@ -66,6 +66,23 @@ TEST(FreeSurface, FilterRemovesTheSawToothAndKeepsSmoothWaves) {
   for (int j = 2; j < 39; ++j) EXPECT_NEAR(s2[j], factor * smooth[j], 1e-12);
 }
 
+TEST(FreeSurface, SevenPointFilterRemovesTheSawToothAndDampsResolvedWavesLess) {
+  std::vector<double> saw(41), smooth(41);
+  for (int j = 0; j < 41; ++j) {
+    saw[j] = (j % 2 ? 1.0 : -1.0);
+    smooth[j] = std::cos(2 * std::numbers::pi * j / 20.0);  // 20 points per wavelength
+  }
+  auto s7 = smooth, s5 = smooth;
+  smooth7(saw);
+  smooth7(s7);
+  smooth5(s5);
+  for (int j = 2; j < 39; ++j) EXPECT_NEAR(saw[j], 0.0, 1e-15);
+  const double kdx = 2 * std::numbers::pi / 20, h = (1 - std::cos(kdx)) / 2;
+  for (int j = 3; j < 38; ++j) EXPECT_NEAR(s7[j], (1 - h * h * h) * smooth[j], 1e-12);
+  for (int j = 3; j < 38; ++j) EXPECT_NEAR(s5[j], (1 - h * h) * smooth[j], 1e-12);
+  EXPECT_LT(h * h * h, h * h / 40);  // 1.6e-5 against 6.0e-4 per pass
+}
+
 TEST(FreeSurface, StandingWavePeriodFollowsLinearDispersionAndEnergyIsConserved) {
   TankDtN tank(L, D, 64);
   FreeSurfaceParameters p;

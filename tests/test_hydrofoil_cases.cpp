@@ -112,10 +112,10 @@ TEST(TranslatingHydrofoilCase, ResumedLiftingRunEqualsTheUninterruptedRun) {
 
 TEST(DuncanCase, CutDownRunAgainstTheMeasuredProfile) {
   // The coarse grid of the resolution study to 8 s (the full case: the medium grid to
-  // 12 s). Tolerances the full case beats (docs/validation.md: wavelength -9.4 %, first
-  // trough -13.2 %, wave height -8.7 % against Duncan's measurement); the coarse grid's
-  // waves are lower; at 8 s it gives wavelength -7.0 %, first trough -5.9 %, wave height
-  // -18.2 %: the train is not yet steady near the end of the window.
+  // 12 s). Tolerances the full case beats (docs/validation.md: wavelength -11.1 %, first
+  // trough -13.6 %, first wave height -6.9 % against Duncan's measurement); the coarse
+  // grid at 8 s gives wavelength -8.8 %, first trough +12.2 %, wave height -2.2 % (its
+  // train is not yet steady near the end of the window, and its first trough is deeper).
   const fs::path dir = fresh("duncan");
   const fs::path file = case_harness::case_variant(
       cases / "duncan1983" / "resolution" / "coarse.toml", dir, "duncan_coarse.toml",

@@ -191,6 +191,10 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
     c.output_every = static_cast<int>((*fsurf)["output_every"].value_or(int64_t{10}));
     c.checkpoint_every = static_cast<int>((*fsurf)["checkpoint_every"].value_or(int64_t{100}));
     c.parameters.filter_every = static_cast<int>((*fsurf)["filter_every"].value_or(int64_t{0}));
+    c.parameters.filter_points = static_cast<int>((*fsurf)["filter_points"].value_or(int64_t{5}));
+    if (c.parameters.filter_points != 5 && c.parameters.filter_points != 7)
+      problems.push_back(where(file, fsurf) + ": filter_points = " + std::to_string(c.parameters.filter_points) +
+                         ": the smoothing filter has 5 or 7 points");
     c.parameters.max_slope = (*fsurf)["max_slope"].value_or(0.6);
     if (const toml::table* body = t["body"].as_table()) {
       c.chord = (*body)["chord"].value_or(1.0);

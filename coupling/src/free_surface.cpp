@@ -54,6 +54,18 @@ void smooth5(std::vector<double>& f) {
   f.swap(g);
 }
 
+void smooth7(std::vector<double>& f) {
+  const std::size_t n = f.size();
+  if (n < 7) return smooth5(f);
+  std::vector<double> g(f);
+  for (std::size_t j = 3; j + 3 < n; ++j)
+    g[j] = f[j] + (f[j - 3] - 6.0 * f[j - 2] + 15.0 * f[j - 1] - 20.0 * f[j] + 15.0 * f[j + 1] - 6.0 * f[j + 2] +
+                   f[j + 3]) / 64.0;
+  for (const std::size_t j : {std::size_t{2}, n - 3})
+    g[j] = (-f[j - 2] + 4.0 * f[j - 1] + 10.0 * f[j] + 4.0 * f[j + 1] - f[j + 2]) / 16.0;
+  f.swap(g);
+}
+
 double stable_time_step(const std::vector<double>& x, double g, double U_max, double courant) {
   double dx = 1e300;
   for (std::size_t j = 1; j < x.size(); ++j) dx = std::min(dx, x[j] - x[j - 1]);
@@ -183,8 +195,9 @@ SurfaceFlow FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
   for (double v : next.wake_jump)
     if (!std::isfinite(v)) throw NumericalError("free surface: non-finite wake jump at t = " + std::to_string(next.time));
   if (p_.filter_every > 0 && next.step % p_.filter_every == 0) {
-    smooth5(next.eta);
-    smooth5(next.phi_s);
+    const auto filter = p_.filter_points == 7 ? smooth7 : smooth5;
+    filter(next.eta);
+    filter(next.phi_s);
   }
   check_stage(next, p_, "end of step");
   state = std::move(next);  // only now: a failed step leaves the last good state

@@ -70,7 +70,8 @@ struct FreeSurfaceParameters {
   double gravity = 9.81;
   std::function<double(double)> speed = [](double) { return 0.0; };  ///< U(t)
   std::vector<DampingZone> beaches;
-  int filter_every = 0;          ///< apply the 5-point smoothing filter every N steps (0: never)
+  int filter_every = 0;          ///< apply the smoothing filter every N steps (0: never)
+  int filter_points = 5;         ///< 5 (smooth5) or 7 (smooth7)
   double max_slope = 1.0;        ///< |eta_x| above this stops the run (breaking / multi-valued)
   /// With a stream (U != 0) the end stations keep their elevation (normally 0 behind the
   /// beaches): the inflow end needs a condition, and one-sided advection there is
@@ -89,6 +90,13 @@ std::vector<double> derivative(const std::vector<double>& x, const std::vector<d
 /// Longuet-Higgins & Cokelet 5-point filter (removes the saw-tooth mode exactly), end
 /// points and their neighbours left as they are.
 void smooth5(std::vector<double>& f);
+
+/// The 7-point filter of the same family, f - (-delta^2 / 4)^3 f: amplitude factor
+/// 1 - ((1 - cos k dx) / 2)^3 (the 5-point one: 1 - ((1 - cos k dx) / 2)^2), so it also
+/// removes the saw-tooth exactly but damps a resolved wave far less (at 20 points per
+/// wavelength 1.6e-5 per pass against 6.5e-4). The points next to the ends take the
+/// 5-point filter, the end points and their neighbours are left as they are.
+void smooth7(std::vector<double>& f);
 
 /// The largest stable RK4 step for the stations: min of the gravity-wave limit
 /// 2.8 / sqrt(g pi / dx) and the advection limit 2.8 dx / (pi U), times `courant`.

@@ -4,7 +4,8 @@
 // grid size: the coarse, medium and fine grids of cases/duncan1983 and a 95 000-point
 // grid (bench/data/hydrofoil_95k.inp: cases/translating_hydrofoil/make_deck.py with
 // dx=0.0035 q=25 h=9 m=41 p=28 r=9). Impulsive start at U = 0.8 m/s, 5 warm-up steps
-// (the first factorisations, the first waves), then 10 timed steps. Release build:
+// (the first factorisations, the first waves), then 10 timed steps, with the cases' settings
+// (regeneration to 1e-5 m, the 7-point filter every 5 steps). Release build:
 //   build/release/bench/bench_hydrofoil --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -28,11 +29,12 @@ void step_cost(benchmark::State& state) {
   o.body = {{4, grid::Side::South}, {5, grid::Side::South}, {1, grid::Side::South}, {2, grid::Side::South},
             {3, grid::Side::South}};
   o.wake = {{3, grid::Side::East}, {10, grid::Side::South}};
-  o.generation.tolerance = 1e-7;
+  o.generation.tolerance = 1e-5;  // as the hydrofoil cases
   FreeSurfaceParameters p;
   p.speed = speed_history(0.8, 0.0);
   o.speed = p.speed;
   p.filter_every = 5;
+  p.filter_points = 7;
   p.beaches = {{2.5, 4.0, 4.0}, {-1.0, -2.0, 3.0}};
   FlowSurfaceSolver solver(grid::read_deck(deck).spec, o);
   FreeSurfaceIntegrator rk(solver, p);

@@ -21,6 +21,17 @@ double travel(const std::function<double(double)>& speed, double U1, double t0, 
 }
 }  // namespace
 
+std::vector<double> lumped_lengths(const grid::Coordinates& xy, const std::vector<int>& points) {
+  const std::size_t n = points.size();
+  std::vector<double> m(n, 0.0);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double len = std::hypot(xy.x[points[k + 1]] - xy.x[points[k]], xy.y[points[k + 1]] - xy.y[points[k]]);
+    m[k] += 0.5 * len;
+    m[k + 1] += 0.5 * len;
+  }
+  return m;
+}
+
 FlowSurfaceSolver::FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions options) : options_(std::move(options)) {
   grid_ = std::make_unique<MovingGrid>(std::move(spec), options_.surface, options_.generation);
   const grid::Linking& L = grid_->linking();
@@ -182,12 +193,7 @@ SurfaceFlow FlowSurfaceSolver::solve(const FreeSurfaceState& state, double U) {
   // Dirichlet-to-Neumann map that is symmetric keeps the wave energy (docs/free_surface.md).
   const std::vector<double> flux = laplace_->reaction(phi_, jumps_);
   const std::size_t n = ids.size();
-  std::vector<double> m(n, 0.0);
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    const double len = std::hypot(xy.x[ids[k + 1]] - xy.x[ids[k]], xy.y[ids[k + 1]] - xy.y[ids[k]]);
-    m[k] += 0.5 * len;
-    m[k + 1] += 0.5 * len;
-  }
+  const std::vector<double> m = lumped_lengths(xy, ids);
   const std::vector<double> ex = derivative(state.x, state.eta), px = derivative(state.x, state.phi_s);
   SurfaceFlow out;
   out.w.resize(n);

@@ -45,12 +45,18 @@ std::vector<double> derivative(const std::vector<double>& x, const std::vector<d
   return d;
 }
 
+namespace {
+// The 5-point Longuet-Higgins & Cokelet formula at j (2 <= j < n - 2).
+double lhc5(const std::vector<double>& f, std::size_t j) {
+  return (-f[j - 2] + 4.0 * f[j - 1] + 10.0 * f[j] + 4.0 * f[j + 1] - f[j + 2]) / 16.0;
+}
+}  // namespace
+
 void smooth5(std::vector<double>& f) {
   const std::size_t n = f.size();
   if (n < 5) return;
   std::vector<double> g(f);
-  for (std::size_t j = 2; j + 2 < n; ++j)
-    g[j] = (-f[j - 2] + 4.0 * f[j - 1] + 10.0 * f[j] + 4.0 * f[j + 1] - f[j + 2]) / 16.0;
+  for (std::size_t j = 2; j + 2 < n; ++j) g[j] = lhc5(f, j);
   f.swap(g);
 }
 
@@ -61,8 +67,7 @@ void smooth7(std::vector<double>& f) {
   for (std::size_t j = 3; j + 3 < n; ++j)
     g[j] = f[j] + (f[j - 3] - 6.0 * f[j - 2] + 15.0 * f[j - 1] - 20.0 * f[j] + 15.0 * f[j + 1] - 6.0 * f[j + 2] +
                    f[j + 3]) / 64.0;
-  for (const std::size_t j : {std::size_t{2}, n - 3})
-    g[j] = (-f[j - 2] + 4.0 * f[j - 1] + 10.0 * f[j] + 4.0 * f[j + 1] - f[j + 2]) / 16.0;
+  for (const std::size_t j : {std::size_t{2}, n - 3}) g[j] = lhc5(f, j);
   f.swap(g);
 }
 

@@ -43,12 +43,7 @@ int main(int argc, char** argv) {
     laplace.assemble(xy);
     const std::vector<int>& ids = grid.station_points();
     const std::size_t n = ids.size();
-    std::vector<double> m(n, 0.0);
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-      const double len = std::hypot(xy.x[ids[k + 1]] - xy.x[ids[k]], xy.y[ids[k + 1]] - xy.y[ids[k]]);
-      m[k] += 0.5 * len;
-      m[k + 1] += 0.5 * len;
-    }
+    const std::vector<double> m = coupling::lumped_lengths(xy, ids);
     std::ofstream out(argv[2]);
     out << std::setprecision(17) << n << "\n";
     for (double x : grid.stations()) out << x << " ";

@@ -36,6 +36,10 @@
 
 namespace segwave::coupling {
 
+/// Lumped arc length of each point of a polyline (half of each adjacent edge): the
+/// mass that turns the consistent flux R_i at a surface point into d(phi)/dn.
+std::vector<double> lumped_lengths(const grid::Coordinates& xy, const std::vector<int>& points);
+
 struct FlowSurfaceOptions {
   std::vector<SurfaceSide> surface;       ///< fixed sides that form the free surface
   /// Fixed sides with the body condition. For forces and the Kutta condition they must

@@ -28,8 +28,9 @@ def main():
     if not times:
         print("plot_free_surface: no data in", args.csv)
         return 1
-    step = max(1, len(times) // args.max_profiles)
-    chosen = times[::step][: args.max_profiles]
+    # evenly spread over the run, the first and the last output time included
+    n = min(args.max_profiles, len(times))
+    chosen = sorted({times[round(i * (len(times) - 1) / max(n - 1, 1))] for i in range(n)})
     height = max(max(abs(e) for _, e in profiles[t]) for t in chosen) or 1.0
     fig, ax = plt.subplots(figsize=(10, 1.0 + 0.8 * len(chosen)))
     for n, t in enumerate(chosen):

@@ -12,8 +12,8 @@
 #include <toml++/toml.h>
 
 #include "grid_input.hpp"
+#include "segment_blocks.hpp"
 #include "segwave/grid/error.hpp"
-#include "segwave/grid/plot3d.hpp"
 #include "segwave/postprocess/plot.hpp"
 #include "segwave/postprocess/vtk.hpp"
 #include "segwave/postprocess/wave_metrics.hpp"
@@ -67,24 +67,9 @@ void write_csv_header(std::ofstream& f, const char* header) {
 }
 
 std::vector<postprocess::StructuredBlock> field_blocks(const coupling::FlowSurfaceSolver& solver) {
-  const auto& L = solver.grid().linking();
-  const auto blocks = grid::grid_blocks(L, solver.grid().coordinates());
-  std::vector<postprocess::StructuredBlock> out;
-  for (int s = 0; s < L.n_segments(); ++s) {
-    postprocess::StructuredBlock b;
-    b.name = "segment " + std::to_string(s + 1);
-    b.ni = blocks[s].ni;
-    b.nj = blocks[s].nj;
-    b.x = blocks[s].x;
-    b.y = blocks[s].y;
-    std::vector<double> phi(b.x.size(), 0.0);
-    const auto pts = L.segment_points(s);
-    for (std::size_t k = 0; k < phi.size(); ++k)
-      if (pts[k] >= 0 && !solver.potential().empty()) phi[k] = solver.potential()[pts[k]];
-    b.point_scalars["phi"] = std::move(phi);
-    out.push_back(std::move(b));
-  }
-  return out;
+  const std::vector<double>& phi = solver.potential();
+  return segment_blocks(solver.grid().linking(), solver.grid().coordinates(), "phi",
+                        [&phi](int g) { return g >= 0 && !phi.empty() ? phi[g] : 0.0; });
 }
 
 // The final profile against the measured one (Duncan 1983): wave figures of both, the

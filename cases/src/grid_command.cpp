@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "grid_input.hpp"
+#include "segment_blocks.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/deck.hpp"
 #include "segwave/grid/elliptic.hpp"
@@ -48,24 +49,9 @@ nlohmann::json figures_json(const QualityFigures& q) {
 }
 
 std::vector<postprocess::StructuredBlock> vtk_blocks(const Linking& L, const Coordinates& xy) {
-  std::vector<postprocess::StructuredBlock> out;
-  const auto blocks = grid_blocks(L, xy);
-  for (int s = 0; s < L.n_segments(); ++s) {
-    postprocess::StructuredBlock b;
-    b.name = "segment " + std::to_string(s + 1);
-    b.ni = blocks[s].ni;
-    b.nj = blocks[s].nj;
-    b.x = blocks[s].x;
-    b.y = blocks[s].y;
-    std::vector<double> kind(b.x.size());
-    for (std::size_t k = 0; k < kind.size(); ++k) {
-      const int g = L.segment_points(s)[k];
-      kind[k] = g < 0 ? -1.0 : static_cast<double>(static_cast<int>(L.kind(g)));
-    }
-    b.point_scalars["point_kind"] = std::move(kind);  // 0 fixed, 1 interior, 2 irregular, -1 ghost
-    out.push_back(std::move(b));
-  }
-  return out;
+  // point kinds: 0 fixed, 1 interior, 2 irregular, -1 ghost
+  return segment_blocks(L, xy, "point_kind",
+                        [&L](int g) { return g < 0 ? -1.0 : static_cast<double>(static_cast<int>(L.kind(g))); });
 }
 
 int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {

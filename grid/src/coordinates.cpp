@@ -152,22 +152,27 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
   // Gauss-Seidel smoothing of those points (mean of all edge neighbours), because the
   // front-by-front fill copies values along chains and can leave coincident points.
   std::vector<int> filled;
+  // Point g to the mean of its edge neighbours q with use(q); false if there are none.
+  auto move_to_neighbour_mean = [&](int g, auto&& use) {
+    double sx = 0, sy = 0;
+    int count = 0;
+    for_each_edge_neighbour(linking, g, [&](int q) {
+      if (!use(q)) return;
+      sx += xy.x[q];
+      sy += xy.y[q];
+      ++count;
+    });
+    if (count == 0) return false;
+    xy.x[g] = sx / count;
+    xy.y[g] = sy / count;
+    return true;
+  };
   for (int pass = 0; pass < 10 * n; ++pass) {
     bool any_unknown = false, progress = false;
     for (int g = 0; g < n; ++g) {
       if (known[g]) continue;
       any_unknown = true;
-      double sx = 0, sy = 0;
-      int count = 0;
-      for_each_edge_neighbour(linking, g, [&](int q) {
-        if (!known[q]) return;
-        sx += xy.x[q];
-        sy += xy.y[q];
-        ++count;
-      });
-      if (count > 0) {
-        xy.x[g] = sx / count;
-        xy.y[g] = sy / count;
+      if (move_to_neighbour_mean(g, [&](int q) { return known[q] != 0; })) {
         known[g] = 1;
         filled.push_back(g);
         progress = true;
@@ -181,19 +186,7 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
     }
   }
   for (int sweep = 0; sweep < 200 && !filled.empty(); ++sweep)
-    for (int g : filled) {
-      double sx = 0, sy = 0;
-      int count = 0;
-      for_each_edge_neighbour(linking, g, [&](int q) {
-        sx += xy.x[q];
-        sy += xy.y[q];
-        ++count;
-      });
-      if (count > 0) {
-        xy.x[g] = sx / count;
-        xy.y[g] = sy / count;
-      }
-    }
+    for (int g : filled) move_to_neighbour_mean(g, [](int) { return true; });
   return xy;
 }
 

@@ -35,6 +35,7 @@ if(SEGWAVE_SANITIZE)
   target_link_options(segwave_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+add_subdirectory(core)
 add_subdirectory(grid)
 add_subdirectory(flow)
 add_subdirectory(coupling)

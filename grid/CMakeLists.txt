@@ -4,4 +4,4 @@ file(GLOB segwave_grid_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_library(segwave_grid ${segwave_grid_sources})
 add_library(segwave::grid ALIAS segwave_grid)
 target_include_directories(segwave_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(segwave_grid PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::UMFPACK segwave_options)
+target_link_libraries(segwave_grid PUBLIC segwave::core Eigen3::Eigen PRIVATE SuiteSparse::UMFPACK segwave_options)

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "segwave/grid/algebraic.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 using segwave::grid::Point;
 using segwave::grid::StructuredPoints;

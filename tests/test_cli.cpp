@@ -13,7 +13,7 @@
 #include "grid_input.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/deck.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/grid/linking.hpp"
 #include "segwave/grid/plot3d.hpp"
 

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "segwave/grid/curve.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 using namespace segwave::grid;
 constexpr double pi = std::numbers::pi;

@@ -9,7 +9,7 @@
 
 #include "segwave/grid/curve.hpp"
 #include "segwave/grid/distribution.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 using namespace segwave::grid;
 

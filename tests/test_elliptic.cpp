@@ -9,7 +9,7 @@
 #include "grid_fixtures.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/elliptic.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/grid/linking.hpp"
 #include "segwave/grid/plot3d.hpp"
 #include "segwave/grid/quality.hpp"

@@ -8,7 +8,7 @@
 
 #include "segwave/coupling/free_surface.hpp"
 #include "segwave/coupling/tank_dtn.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 using namespace segwave;
 using namespace segwave::coupling;

@@ -7,7 +7,7 @@
 
 #include "segwave/coupling/moving_grid.hpp"
 #include "segwave/grid/deck.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 using namespace segwave;
 using namespace segwave::coupling;

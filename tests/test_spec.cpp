@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/grid/spec.hpp"
 
 using namespace segwave::grid;

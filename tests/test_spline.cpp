@@ -5,7 +5,7 @@
 #include <numbers>
 #include <vector>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/grid/spline.hpp"
 
 using namespace segwave::grid;

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "segwave/grid/curve.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/postprocess/wave_metrics.hpp"
 
 using namespace segwave;

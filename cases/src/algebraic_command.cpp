@@ -14,7 +14,7 @@
 #include "algebraic_command.hpp"
 #include "segwave/grid/algebraic.hpp"
 #include "segwave/grid/curve.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/postprocess/plot.hpp"
 #include "segwave/postprocess/vtk.hpp"
 

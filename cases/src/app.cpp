@@ -4,7 +4,7 @@
 #include "commands.hpp"
 #include "plot_command.hpp"
 #include "run_command.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::app {
 

@@ -20,7 +20,7 @@
 #include "commands.hpp"
 #include "segwave/grid/curve.hpp"
 #include "segwave/grid/distribution.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/grid/spline.hpp"
 #include "segwave/postprocess/plot.hpp"
 

@@ -13,7 +13,7 @@
 
 #include "grid_input.hpp"
 #include "segment_blocks.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/postprocess/plot.hpp"
 #include "segwave/postprocess/vtk.hpp"
 #include "segwave/postprocess/wave_metrics.hpp"

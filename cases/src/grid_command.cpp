@@ -12,7 +12,7 @@
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/deck.hpp"
 #include "segwave/grid/elliptic.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/grid/linking.hpp"
 #include "segwave/grid/plot3d.hpp"
 #include "segwave/grid/quality.hpp"

@@ -9,7 +9,7 @@
 #include <toml++/toml.h>
 
 #include "segwave/grid/deck.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::app {
 namespace {

@@ -22,7 +22,7 @@
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/curve.hpp"
 #include "segwave/grid/elliptic.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/postprocess/vtk_fields.hpp"
 
 namespace segwave::app {

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::coupling {
 namespace {

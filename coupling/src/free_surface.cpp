@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::coupling {
 

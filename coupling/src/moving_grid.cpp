@@ -4,7 +4,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/grid/quality.hpp"
 
 namespace segwave::coupling {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::coupling {
 

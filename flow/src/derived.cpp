@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::flow {
 

@@ -11,7 +11,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::flow {
 

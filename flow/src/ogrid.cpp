@@ -6,7 +6,7 @@
 #include <complex>
 #include <numbers>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::flow {
 

@@ -1,5 +1,5 @@
 #include "segwave/flow/laplace.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::flow {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::flow {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <iomanip>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::grid {
 namespace {

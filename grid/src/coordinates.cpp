@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "segwave/grid/algebraic.hpp"
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::grid {
 namespace {

@@ -7,7 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::grid {
 namespace {

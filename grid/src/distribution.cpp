@@ -6,7 +6,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::grid {
 namespace {

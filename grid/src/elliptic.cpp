@@ -10,7 +10,7 @@
 #include <iomanip>
 #include <ostream>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::grid {
 namespace {

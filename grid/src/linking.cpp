@@ -6,7 +6,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::grid {
 

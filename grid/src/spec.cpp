@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::grid {
 

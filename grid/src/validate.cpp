@@ -1,7 +1,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 #include "segwave/grid/spec.hpp"
 
 namespace segwave::grid {

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <iomanip>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::postprocess {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-#include "segwave/grid/error.hpp"
+#include "segwave/core/error.hpp"
 
 namespace segwave::postprocess {
 namespace {

@@ -27,4 +27,6 @@ std::string side_label(int segment_number, Side side) {
          " (" + std::string(side_name(side)) + ")";
 }
 
+std::string side_label(SideRef ref) { return side_label(ref.segment + 1, ref.side); }
+
 }  // namespace segwave::grid

@@ -35,6 +35,18 @@ Side side_from_number(int number);
 /// "segment 3, side 2 (North)"
 std::string side_label(int segment_number, Side side);
 
+/// One side of one segment: the single side reference of every library (free-surface,
+/// body and wake sides, boundary edges, control and fixed-data sources). The segment is
+/// 0-based (segments[segment] is INMESH segment segment + 1); decks and case files number
+/// segments from 1 and are converted where they are read.
+struct SideRef {
+  int segment = 0;
+  Side side = Side::East;
+  friend bool operator==(const SideRef&, const SideRef&) = default;
+};
+/// "segment 3, side 2 (North)" (1-based segment number, as the user wrote it).
+std::string side_label(SideRef ref);
+
 /// Card (1): SOR parameters of INMESH.
 struct SorParameters {
   double e1 = 1e-3;          ///< minimum |x|, |y| included in the relative-change test

@@ -77,7 +77,7 @@ void counters(benchmark::State& state, const flow::LaplaceSolver& s) {
 void symbolic(benchmark::State& state) {
   const Problem& p = cached(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    flow::LaplaceSolver s(p.linking, p.sides, {flow::WakeCut{0, Side::East}});
+    flow::LaplaceSolver s(p.linking, p.sides, {grid::SideRef{0, Side::East}});
     benchmark::DoNotOptimize(&s);
     state.PauseTiming();
     counters(state, s);
@@ -87,14 +87,14 @@ void symbolic(benchmark::State& state) {
 
 void assemble(benchmark::State& state) {
   const Problem& p = cached(static_cast<int>(state.range(0)));
-  flow::LaplaceSolver s(p.linking, p.sides, {flow::WakeCut{0, Side::East}});
+  flow::LaplaceSolver s(p.linking, p.sides, {grid::SideRef{0, Side::East}});
   for (auto _ : state) s.assemble_matrix(p.xy);
   counters(state, s);
 }
 
 void factorise(benchmark::State& state) {
   const Problem& p = cached(static_cast<int>(state.range(0)));
-  flow::LaplaceSolver s(p.linking, p.sides, {flow::WakeCut{0, Side::East}});
+  flow::LaplaceSolver s(p.linking, p.sides, {grid::SideRef{0, Side::East}});
   s.assemble_matrix(p.xy);
   for (auto _ : state) s.factorise();
   counters(state, s);
@@ -102,10 +102,10 @@ void factorise(benchmark::State& state) {
 
 void solve(benchmark::State& state) {
   const Problem& p = cached(static_cast<int>(state.range(0)));
-  flow::LaplaceSolver s(p.linking, p.sides, {flow::WakeCut{0, Side::East}});
+  flow::LaplaceSolver s(p.linking, p.sides, {grid::SideRef{0, Side::East}});
   s.assemble(p.xy);
   flow::LaplaceData d0, d1;
-  d0.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side == Side::South ? -e.nx : 0.0; };
+  d0.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side.side == Side::South ? -e.nx : 0.0; };
   d1.jumps = {std::vector<double>(s.cut_points(0).size(), 1.0)};
   const std::vector<flow::LaplaceData> data{d0, d1};
   for (auto _ : state) {

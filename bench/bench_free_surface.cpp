@@ -45,7 +45,7 @@ grid::GridSpec tank(int ni, int nj) {
 void step_cost(benchmark::State& state) {
   const int ni = static_cast<int>(state.range(0)), nj = ni / 3 + 1;
   FlowSurfaceOptions o;
-  o.surface = {{1, grid::Side::North}, {2, grid::Side::North}};
+  o.surface = {{0, grid::Side::North}, {1, grid::Side::North}};
   o.generation.tolerance = 1e-7;
   FlowSurfaceSolver solver(tank(ni, nj), o);
   FreeSurfaceParameters p;

@@ -25,10 +25,10 @@ const char* const decks[] = {"cases/duncan1983/resolution/coarse.inp", "cases/du
 void step_cost(benchmark::State& state) {
   const std::string deck = std::string(SEGWAVE_SOURCE_DIR) + "/" + decks[state.range(0)];
   FlowSurfaceOptions o;
-  o.surface = {{13, grid::Side::North}, {12, grid::Side::North}, {11, grid::Side::North}};
-  o.body = {{4, grid::Side::South}, {5, grid::Side::South}, {1, grid::Side::South}, {2, grid::Side::South},
-            {3, grid::Side::South}};
-  o.wake = {{3, grid::Side::East}, {10, grid::Side::South}};
+  o.surface = {{12, grid::Side::North}, {11, grid::Side::North}, {10, grid::Side::North}};
+  o.body = {{3, grid::Side::South}, {4, grid::Side::South}, {0, grid::Side::South}, {1, grid::Side::South},
+            {2, grid::Side::South}};
+  o.wake = {{2, grid::Side::East}, {9, grid::Side::South}};
   o.generation.tolerance = 1e-5;  // as the hydrofoil cases
   FreeSurfaceParameters p;
   p.speed = speed_history(0.8, 0.0);

@@ -48,7 +48,7 @@ double varying_jump_error(int n) {
   const grid::Linking& L = og.linking;
   auto sides = flow::all_neumann(L);
   sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
-  flow::LaplaceSolver solver(L, sides, {flow::WakeCut{0, Side::East}});
+  flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}});
   solver.assemble(og.xy);
   const auto& cut = solver.cut_points(0);
   auto th_point = [&](int g) {
@@ -122,7 +122,7 @@ PhiGradErrors two_segment_cylinder(int n, double gamma) {
   const grid::Linking& L = t.linking;
   auto sides = flow::all_neumann(L);
   for (auto& s : sides) s[grid::side_index(Side::North)] = flow::BcType::Dirichlet;
-  flow::LaplaceSolver solver(L, sides, {flow::WakeCut{1, Side::East}});
+  flow::LaplaceSolver solver(L, sides, {grid::SideRef{1, Side::East}});
   solver.assemble(t.xy);
   const auto& cut = solver.cut_points(0);
   auto th_point = [&](int g) {
@@ -131,7 +131,7 @@ PhiGradErrors two_segment_cylinder(int n, double gamma) {
   };
   auto exact = [&](double x, double y, double th) { return x / (x * x + y * y) + gamma * th / (2 * pi); };
   flow::LaplaceData d;
-  d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side == Side::South ? -e.nx : 0.0; };
+  d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side.side == Side::South ? -e.nx : 0.0; };
   d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
   for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = exact(t.xy.x[g], t.xy.y[g], th_point(g));
   d.jumps = {std::vector<double>(cut.size(), gamma)};
@@ -174,7 +174,7 @@ TEST(FlowCut, ReassemblyOnAMovedGridMatchesAFreshSolver) {
   const grid::Linking& L = t.linking;
   auto sides = flow::all_neumann(L);
   for (auto& s : sides) s[grid::side_index(Side::North)] = flow::BcType::Dirichlet;
-  flow::LaplaceSolver reused(L, sides, {flow::WakeCut{1, Side::East}});
+  flow::LaplaceSolver reused(L, sides, {grid::SideRef{1, Side::East}});
   reused.assemble(t.xy);
   for (int g = 0; g < L.n_points(); ++g)  // move the free points
     if (L.kind(g) != grid::PointKind::Fixed) {
@@ -182,7 +182,7 @@ TEST(FlowCut, ReassemblyOnAMovedGridMatchesAFreshSolver) {
       t.xy.x[g] *= f, t.xy.y[g] *= f;
     }
   reused.assemble(t.xy);
-  flow::LaplaceSolver fresh(L, sides, {flow::WakeCut{1, Side::East}});
+  flow::LaplaceSolver fresh(L, sides, {grid::SideRef{1, Side::East}});
   fresh.assemble(t.xy);
   flow::LaplaceData d;
   d.source = [](double x, double y) { return x * y; };
@@ -245,7 +245,7 @@ TEST(FlowCut, CutCrossingTwoSegmentsIsSecondOrderAndDrivesTheSteadySolver) {
     const grid::Linking& L = t.linking;
     auto sides = flow::all_neumann(L);
     sides[1][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
-    flow::LaplaceSolver solver(L, sides, {flow::WakeCut{0, Side::East}, flow::WakeCut{1, Side::East}});
+    flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}, grid::SideRef{1, Side::East}});
     solver.assemble(t.xy);
     std::vector<int> cut(solver.cut_points(0));
     cut.insert(cut.end(), solver.cut_points(1).begin(), solver.cut_points(1).end());
@@ -255,7 +255,7 @@ TEST(FlowCut, CutCrossingTwoSegmentsIsSecondOrderAndDrivesTheSteadySolver) {
     };
     auto exact = [&](double x, double y, double th) { return x / (x * x + y * y) + gamma * th / (2 * pi); };
     flow::LaplaceData d;
-    d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side == Side::South ? -e.nx : 0.0; };
+    d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side.side == Side::South ? -e.nx : 0.0; };
     d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
     for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = exact(t.xy.x[g], t.xy.y[g], th_point(g));
     d.jumps = {std::vector<double>(solver.cut_points(0).size(), gamma),
@@ -286,8 +286,8 @@ TEST(FlowCut, CutCrossingTwoSegmentsIsSecondOrderAndDrivesTheSteadySolver) {
   sc.sides.resize(2);
   sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
   sc.sides[1][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
-  sc.cut = flow::WakeCut{0, Side::East};
-  sc.cut_continuations = {flow::WakeCut{1, Side::East}};
+  sc.cut = grid::SideRef{0, Side::East};
+  sc.cut_continuations = {grid::SideRef{1, Side::East}};
   sc.kutta = false;
   sc.circulation = gamma;
   sc.chord = 2.0;
@@ -316,7 +316,7 @@ TEST(FlowCut, ReactionWithJumpsIsTheConsistentFlux) {
   const grid::Linking& L = og.linking;
   auto sides = flow::all_neumann(L);
   sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
-  flow::LaplaceSolver solver(L, sides, {flow::WakeCut{0, Side::East}});
+  flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}});
   solver.assemble(og.xy);
   const double J = 0.7;
   const auto& cut = solver.cut_points(0);

@@ -54,7 +54,7 @@ FoilResult foil(const grid::ConformalSection& sec, double alpha_deg, int n, doub
   sc.sides.resize(1);
   sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
   sc.sides[0][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
-  sc.cut = flow::WakeCut{0, Side::East};
+  sc.cut = grid::SideRef{0, Side::East};
   sc.vortex_centre = {mid.real(), mid.imag()};
   sc.chord = chord;
   flow::SteadySolver solver(og.linking, sc);
@@ -142,7 +142,7 @@ TEST(FlowCylinderSteady, ImposedCirculationWithVortexFarField) {
   sc.sides.resize(1);
   sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
   sc.sides[0][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
-  sc.cut = flow::WakeCut{0, Side::East};
+  sc.cut = grid::SideRef{0, Side::East};
   sc.kutta = false;
   sc.circulation = gamma;
   sc.chord = 2 * a;
@@ -221,9 +221,9 @@ flow::SteadyResult section_flow(const SectionGrid& g, bool two_segments, double 
     sc.sides[s][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
     sc.sides[s][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
   }
-  sc.body_segment = 0;
-  if (two_segments) sc.body_continuations = {flow::BodySide{1, Side::South}};
-  sc.cut = flow::WakeCut{ns - 1, Side::East};  // the connection through the trailing edge
+  sc.body = grid::SideRef{0, Side::South};
+  if (two_segments) sc.body_continuations = {grid::SideRef{1, Side::South}};
+  sc.cut = grid::SideRef{ns - 1, Side::East};  // the connection through the trailing edge
   sc.chord = chord;
   flow::SteadySolver solver(g.linking, sc);
   return solver.solve(g.xy);

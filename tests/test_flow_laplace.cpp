@@ -149,7 +149,7 @@ CylinderErrors cylinder(int n, double gamma) {
   const grid::Linking& L = og.linking;
   auto sides = flow::all_neumann(L);
   sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
-  flow::LaplaceSolver solver(L, sides, {flow::WakeCut{0, Side::East}});
+  flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}});
   solver.assemble(og.xy);
   auto theta = [](double x, double y) {
     double t = std::atan2(y, x);
@@ -158,7 +158,7 @@ CylinderErrors cylinder(int n, double gamma) {
   };
   auto exact = [&](double x, double y, double th) { return x / (x * x + y * y) + gamma * th / (2 * pi); };
   flow::LaplaceData d;
-  d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side == Side::South ? -e.nx : 0.0; };
+  d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side.side == Side::South ? -e.nx : 0.0; };
   d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
   const auto cut = solver.cut_points(0);
   for (int g : L.side_points(0, Side::North, 0)) {
@@ -168,7 +168,7 @@ CylinderErrors cylinder(int n, double gamma) {
   }
   d.jumps = {std::vector<double>(cut.size(), gamma)};
   const auto phi = solver.solve(d);
-  const auto b = flow::body_surface(solver, og.xy, phi, d.jumps, 0, Side::South, 1.0, false);
+  const auto b = flow::body_surface(solver, og.xy, phi, d.jumps, {grid::SideRef{0, Side::South}}, 1.0, false);
   CylinderErrors e;
   for (std::size_t k = 0; k < b.points.size(); ++k) {
     const double th = k + 1 == b.points.size() ? 2 * pi : theta(b.x[k], b.y[k]);

@@ -31,7 +31,7 @@ TankRun tank(int ni, int nj, int periods, int steps_per_period) {
   const int a = ni / 2;
   auto spec = test::partition(ni, nj, f, {{0, a + 1, 0, nj - 1, 0}, {a, ni - 1, 0, nj - 1, 0}}).spec;
   FlowSurfaceOptions o;
-  o.surface = {{1, grid::Side::North}, {2, grid::Side::North}};
+  o.surface = {{0, grid::Side::North}, {1, grid::Side::North}};
   o.generation.tolerance = 1e-11;
   FlowSurfaceSolver solver(spec, o);
   const double k = 2 * std::numbers::pi / L, omega = std::sqrt(g * k * std::tanh(k * D));

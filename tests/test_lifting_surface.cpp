@@ -25,9 +25,9 @@ constexpr double chord = 0.203, U = 0.8;
 
 FlowSurfaceOptions hydrofoil_options() {
   FlowSurfaceOptions o;
-  o.surface = {{13, Side::North}, {12, Side::North}, {11, Side::North}};
-  o.body = {{4, Side::South}, {5, Side::South}, {1, Side::South}, {2, Side::South}, {3, Side::South}};
-  o.wake = {{3, Side::East}, {10, Side::South}};
+  o.surface = {{12, Side::North}, {11, Side::North}, {10, Side::North}};
+  o.body = {{3, Side::South}, {4, Side::South}, {0, Side::South}, {1, Side::South}, {2, Side::South}};
+  o.wake = {{2, Side::East}, {9, Side::South}};
   o.generation.tolerance = 1e-9;
   return o;
 }

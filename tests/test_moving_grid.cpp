@@ -16,7 +16,7 @@ namespace {
 grid::GridSpec example4() {
   return grid::read_deck(std::string(SEGWAVE_SOURCE_DIR) + "/cases/foil_in_rectangle/foil_in_rectangle.inp").spec;
 }
-const std::vector<SurfaceSide> top{{11, grid::Side::North}, {10, grid::Side::North}, {9, grid::Side::North}};
+const std::vector<grid::SideRef> top{{10, grid::Side::North}, {9, grid::Side::North}, {8, grid::Side::North}};
 }  // namespace
 
 TEST(MovingGrid, SurfaceMovesAndTheGridFollowsWithoutFolds) {
@@ -68,5 +68,5 @@ TEST(MovingGrid, AFoldingSurfaceStopsAndKeepsTheLastGoodGrid) {
 }
 
 TEST(MovingGrid, RejectsAMatchedSideAsSurface) {
-  EXPECT_THROW(MovingGrid(example4(), {{1, grid::Side::North}}, {}), segwave::InputError);
+  EXPECT_THROW(MovingGrid(example4(), {{0, grid::Side::North}}, {}), segwave::InputError);
 }

@@ -38,10 +38,10 @@ std::optional<grid::Side> side_named(const std::string& name) {
   return std::nullopt;
 }
 
-// [[segment, "side"], ...]
-std::vector<coupling::SurfaceSide> sides_from(const toml::node* node, const std::string& key, const fs::path& file,
-                                              std::vector<std::string>& problems) {
-  std::vector<coupling::SurfaceSide> out;
+// [[segment, "side"], ...], segments numbered from 1 in the file.
+std::vector<grid::SideRef> sides_from(const toml::node* node, const std::string& key, const fs::path& file,
+                                      std::vector<std::string>& problems) {
+  std::vector<grid::SideRef> out;
   if (!node) return out;
   const toml::array* a = node->as_array();
   if (!a) {
@@ -57,7 +57,7 @@ std::vector<coupling::SurfaceSide> sides_from(const toml::node* node, const std:
       problems.push_back(where(file, &e) + ": " + key + ": each entry is [segment, \"east\"|\"north\"|\"west\"|\"south\"]");
       continue;
     }
-    out.push_back({static_cast<int>(*seg), *sd});
+    out.push_back({static_cast<int>(*seg) - 1, *sd});
   }
   return out;
 }

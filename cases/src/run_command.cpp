@@ -40,9 +40,9 @@ struct RunOptions {
   std::string resume;  ///< free-surface cases: checkpoint to continue from
 };
 
+// A [[boundary]] table: the condition of one fixed side.
 struct BoundaryEntry {
-  int segment = 1;  // 1-based
-  Side side = Side::South;
+  grid::SideRef side{0, Side::South};
   flow::SideBc bc;
   int line = 0;
 };
@@ -63,16 +63,14 @@ struct FlowCase {
   // General mode: a segmented grid from a grid input (TOML case or INMESH deck).
   std::string grid_file;  // resolved against the case file's folder
   bool has_body = true;
-  int body_segment = 1;  // 1-based
-  Side body_side = Side::South;
+  grid::SideRef body{0, Side::South};
   Point vortex_centre{0.0, 0.0};
   bool vortex_centre_given = false;
   std::vector<BoundaryEntry> boundaries;
-  std::vector<std::pair<int, Side>> body_more;  // further body sides (1-based segments)
-  std::vector<std::pair<int, Side>> cut_more;   // cut continuations
+  std::vector<grid::SideRef> body_more;  // further body sides
+  std::vector<grid::SideRef> cut_more;   // cut continuations
   bool has_cut = false;
-  int cut_segment = 1;  // 1-based
-  Side cut_side = Side::East;
+  grid::SideRef cut{0, Side::East};
   bool kutta = true;
   double circulation = 0.0;
 };
@@ -122,9 +120,9 @@ std::optional<Side> side_named(std::string s) {
   return std::nullopt;
 }
 
-// [[segment, "side"], ...]
-std::vector<std::pair<int, Side>> side_list(const toml::node* n, const std::string& where, Reader& r) {
-  std::vector<std::pair<int, Side>> out;
+// [[segment, "side"], ...], segments numbered from 1 in the file.
+std::vector<grid::SideRef> side_list(const toml::node* n, const std::string& where, Reader& r) {
+  std::vector<grid::SideRef> out;
   const toml::array* a = n ? n->as_array() : nullptr;
   if (!a) {
     if (n) r.add(n, where + ": expected a list of [segment, \"side\"] pairs");
@@ -139,7 +137,7 @@ std::vector<std::pair<int, Side>> side_list(const toml::node* n, const std::stri
       r.add(&e, where + ": expected [segment, \"side\"]");
       continue;
     }
-    out.emplace_back(static_cast<int>(*(*pair)[0].value<int64_t>()), *side);
+    out.push_back({static_cast<int>(*(*pair)[0].value<int64_t>()) - 1, *side});
   }
   return out;
 }
@@ -181,11 +179,13 @@ FlowCase read_case(const fs::path& file) {
       r.unknown_keys(*t, {"segment", "side", "chord", "sharp_trailing_edge", "continue"}, "[body] (general grid)");
       c.body_more = side_list(t->get("continue"), "body.continue", r);
       std::string side_s = "south";
-      r.get(*t, "segment", c.body_segment, "body");
+      int segment = 1;
+      r.get(*t, "segment", segment, "body");
+      c.body.segment = segment - 1;
       r.get(*t, "side", side_s, "body");
       r.get(*t, "chord", c.chord, "body");
       r.get(*t, "sharp_trailing_edge", c.sharp, "body");
-      if (auto side = side_named(side_s)) c.body_side = *side;
+      if (auto side = side_named(side_s)) c.body.side = *side;
       else r.add(t->get("side"), "body.side: '" + side_s + "' (east, north, west or south)");
     } else {
       r.unknown_keys(*t, {"section", "digits", "sharp_trailing_edge", "chord", "alpha_deg", "eps", "delta", "tau_deg",
@@ -225,19 +225,21 @@ FlowCase read_case(const fs::path& file) {
       BoundaryEntry e;
       e.line = static_cast<int>(t->source().begin.line);
       std::string side_s, cond;
-      r.get(*t, "segment", e.segment, "boundary");
+      int segment = 1;
+      r.get(*t, "segment", segment, "boundary");
+      e.side.segment = segment - 1;
       r.get(*t, "side", side_s, "boundary");
       r.get(*t, "condition", cond, "boundary");
       r.get(*t, "value", e.bc.value, "boundary");
       const auto side = side_named(side_s);
-      if (!general && e.segment != 1) r.add(t->get("segment"), "boundary.segment: the O-grid has one segment (1)");
+      if (!general && segment != 1) r.add(t->get("segment"), "boundary.segment: the O-grid has one segment (1)");
       if (!side || (!general && *side != Side::South && *side != Side::North)) {
         r.add(t->get("side"), "boundary.side: '" + side_s +
                                   (general ? "' (east, north, west or south)"
                                            : "' (the O-grid's fixed sides are south and north)"));
         continue;
       }
-      e.side = *side;
+      e.side.side = *side;
       if (cond == "body") e.bc.kind = flow::SideBc::Kind::Body;
       else if (cond == "wall") e.bc.kind = flow::SideBc::Kind::Wall;
       else if (cond == "flux") e.bc.kind = flow::SideBc::Kind::Flux;
@@ -248,8 +250,8 @@ FlowCase read_case(const fs::path& file) {
         continue;
       }
       for (const auto& o : c.boundaries)
-        if (o.segment == e.segment && o.side == e.side)
-          r.add(t, "boundary: segment " + std::to_string(e.segment) + " side " + std::string(grid::side_name(e.side)) +
+        if (o.side == e.side)
+          r.add(t, "boundary: segment " + std::to_string(segment) + " side " + std::string(grid::side_name(e.side.side)) +
                        " is given twice (also line " + std::to_string(o.line) + ")");
       c.boundaries.push_back(e);
     }
@@ -257,7 +259,7 @@ FlowCase read_case(const fs::path& file) {
   if (!general)
     for (Side s : {Side::South, Side::North}) {
       bool given = false;
-      for (const auto& e : c.boundaries) given |= e.side == s;
+      for (const auto& e : c.boundaries) given |= e.side.side == s;
       if (!given)
         r.add(nullptr, "no [[boundary]] for segment 1 side " + std::string(grid::side_name(s)) +
                            " (every fixed side needs an explicit condition)");
@@ -267,7 +269,9 @@ FlowCase read_case(const fs::path& file) {
     c.cut_more = side_list(t->get("continue"), "wake.continue", r);
     if (!general && !c.cut_more.empty()) r.add(t->get("continue"), "wake.continue: only with a [grid] file");
     std::string side_s = "east";
-    r.get(*t, "segment", c.cut_segment, "wake");
+    int segment = 1;
+    r.get(*t, "segment", segment, "wake");
+    c.cut.segment = segment - 1;
     r.get(*t, "side", side_s, "wake");
     r.get(*t, "kutta", c.kutta, "wake");
     r.get(*t, "circulation", c.circulation, "wake");
@@ -282,10 +286,10 @@ FlowCase read_case(const fs::path& file) {
     const auto side = side_named(side_s);
     if (!side)
       r.add(t->get("side"), "wake.side: '" + side_s + "' (east, north, west or south)");
-    else if (!general && (c.cut_segment != 1 || (*side != Side::East && *side != Side::West)))
+    else if (!general && (segment != 1 || (*side != Side::East && *side != Side::West)))
       r.add(t, "wake: the cut of the O-grid is the matched connection segment 1, side east (or west)");
     else
-      c.has_cut = true, c.cut_side = *side;
+      c.has_cut = true, c.cut.side = *side;
     if (c.kutta && !c.has_body) r.add(t->get("kutta"), "wake.kutta: the Kutta condition needs a [body]");
   } else {
     c.kutta = false;
@@ -299,34 +303,39 @@ FlowCase read_case(const fs::path& file) {
 void check_against_grid(const FlowCase& c, const grid::GridSpec& spec, const std::string& source) {
   std::vector<std::string> problems;
   const int n = spec.n_segments();
-  auto label = [](int seg, Side side) { return "segment " + std::to_string(seg) + " side " + std::string(grid::side_name(side)); };
+  auto label = [](const grid::SideRef& r) {
+    return "segment " + std::to_string(r.segment + 1) + " side " + std::string(grid::side_name(r.side));
+  };
+  auto exists = [n](const grid::SideRef& r) { return r.segment >= 0 && r.segment < n; };
+  auto fixed = [&](const grid::SideRef& r) { return spec.segments[r.segment].side(r.side).fixed(); };
   for (const auto& e : c.boundaries) {
-    if (e.segment < 1 || e.segment > n) {
-      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: segment " + std::to_string(e.segment) +
-                         " (the grid has " + std::to_string(n) + ")");
+    if (!exists(e.side)) {
+      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: segment " +
+                         std::to_string(e.side.segment + 1) + " (the grid has " + std::to_string(n) + ")");
       continue;
     }
-    if (!spec.segment(e.segment).side(e.side).fixed())
-      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: " + label(e.segment, e.side) +
+    if (!fixed(e.side))
+      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: " + label(e.side) +
                          " is a matched side (conditions go on fixed sides)");
   }
-  for (int s = 1; s <= n; ++s)
+  for (int s = 0; s < n; ++s)
     for (Side side : grid::all_sides) {
-      if (!spec.segment(s).side(side).fixed()) continue;
+      const grid::SideRef ref{s, side};
+      if (!fixed(ref)) continue;
       bool given = false;
-      for (const auto& e : c.boundaries) given |= e.segment == s && e.side == side;
-      if (!given) problems.push_back(source + ": no [[boundary]] for fixed " + label(s, side));
+      for (const auto& e : c.boundaries) given |= e.side == ref;
+      if (!given) problems.push_back(source + ": no [[boundary]] for fixed " + label(ref));
     }
-  if (c.has_cut && (c.cut_segment < 1 || c.cut_segment > n || spec.segment(c.cut_segment).side(c.cut_side).fixed()))
-    problems.push_back(source + ": wake: " + label(c.cut_segment, c.cut_side) + " is not a matched side of the grid");
-  if (c.has_body && (c.body_segment < 1 || c.body_segment > n || !spec.segment(c.body_segment).side(c.body_side).fixed()))
-    problems.push_back(source + ": body: " + label(c.body_segment, c.body_side) + " is not a fixed side of the grid");
-  for (const auto& [seg, side] : c.cut_more)
-    if (seg < 1 || seg > n || spec.segment(seg).side(side).fixed())
-      problems.push_back(source + ": wake.continue: " + label(seg, side) + " is not a matched side of the grid");
-  for (const auto& [seg, side] : c.body_more)
-    if (seg < 1 || seg > n || !spec.segment(seg).side(side).fixed())
-      problems.push_back(source + ": body.continue: " + label(seg, side) + " is not a fixed side of the grid");
+  if (c.has_cut && (!exists(c.cut) || fixed(c.cut)))
+    problems.push_back(source + ": wake: " + label(c.cut) + " is not a matched side of the grid");
+  if (c.has_body && (!exists(c.body) || !fixed(c.body)))
+    problems.push_back(source + ": body: " + label(c.body) + " is not a fixed side of the grid");
+  for (const auto& ref : c.cut_more)
+    if (!exists(ref) || fixed(ref))
+      problems.push_back(source + ": wake.continue: " + label(ref) + " is not a matched side of the grid");
+  for (const auto& ref : c.body_more)
+    if (!exists(ref) || !fixed(ref))
+      problems.push_back(source + ": body.continue: " + label(ref) + " is not a fixed side of the grid");
   if (!problems.empty()) throw InputError(source, problems);
 }
 
@@ -384,16 +393,15 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   flow::SteadyCase sc;
   sc.U = c.U;
   sc.sides.assign(static_cast<std::size_t>(og.linking.n_segments()), std::array<flow::SideBc, 4>{});
-  for (const auto& e : c.boundaries) sc.sides[e.segment - 1][grid::side_index(e.side)] = e.bc;
-  if (c.has_cut) sc.cut = flow::WakeCut{c.cut_segment - 1, c.cut_side};
+  for (const auto& e : c.boundaries) sc.sides[e.side.segment][grid::side_index(e.side.side)] = e.bc;
+  if (c.has_cut) sc.cut = c.cut;
   sc.kutta = c.kutta && c.has_cut;
   sc.circulation = c.circulation;
   sc.vortex_centre = centre;
   sc.chord = chord;
-  sc.body_segment = c.has_body ? c.body_segment - 1 : -1;
-  sc.body_side = c.body_side;
-  for (const auto& [seg, side] : c.body_more) sc.body_continuations.push_back({seg - 1, side});
-  for (const auto& [seg, side] : c.cut_more) sc.cut_continuations.push_back({seg - 1, side});
+  sc.body = c.has_body ? std::optional<grid::SideRef>(c.body) : std::nullopt;
+  sc.body_continuations = c.body_more;
+  sc.cut_continuations = c.cut_more;
   sc.sharp_trailing_edge = general ? c.sharp : c.section != "circle";
   const auto t2 = clock::now();
   flow::SteadySolver solver(og.linking, sc);  // topology and symbolic analysis

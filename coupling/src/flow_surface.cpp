@@ -36,32 +36,23 @@ FlowSurfaceSolver::FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions opt
   grid_ = std::make_unique<MovingGrid>(std::move(spec), options_.surface, options_.generation);
   const grid::Linking& L = grid_->linking();
   flow::SideConditions bc = flow::all_neumann(L);
-  for (const SurfaceSide& s : options_.surface) bc[s.segment - 1][grid::side_index(s.side)] = flow::BcType::Dirichlet;
+  for (const grid::SideRef& s : options_.surface) bc[s.segment][grid::side_index(s.side)] = flow::BcType::Dirichlet;
   std::vector<std::string> problems;
-  for (const SurfaceSide& s : options_.body) {
-    if (s.segment < 1 || s.segment > L.n_segments() || !grid_->spec().segment(s.segment).side(s.side).fixed())
-      problems.push_back("body: " + grid::side_label(s.segment, s.side) + " is not a fixed side");
-    else
-      body_pieces_.push_back({s.segment - 1, s.side});
-  }
-  std::vector<flow::WakeCut> cuts;
-  for (const SurfaceSide& s : options_.wake) {
-    if (s.segment < 1 || s.segment > L.n_segments() || grid_->spec().segment(s.segment).side(s.side).fixed())
-      problems.push_back("wake: " + grid::side_label(s.segment, s.side) + " is not a matched (M) side");
-    else
-      cuts.push_back({s.segment - 1, s.side});
-  }
+  auto exists = [&](const grid::SideRef& s) { return s.segment >= 0 && s.segment < L.n_segments(); };
+  for (const grid::SideRef& s : options_.body)
+    if (!exists(s) || !grid_->spec().segments[s.segment].side(s.side).fixed())
+      problems.push_back("body: " + grid::side_label(s) + " is not a fixed side");
+  for (const grid::SideRef& s : options_.wake)
+    if (!exists(s) || grid_->spec().segments[s.segment].side(s.side).fixed())
+      problems.push_back("wake: " + grid::side_label(s) + " is not a matched (M) side");
   if (!options_.wake.empty() && options_.body.empty()) problems.push_back("wake: a wake cut needs a body");
   if (!problems.empty()) throw InputError(grid_->spec().source, std::move(problems));
-  laplace_ = std::make_unique<flow::LaplaceSolver>(L, bc, cuts);
-  for (const auto& e : laplace_->boundary_edges()) {
-    bool body = false;
-    for (const SurfaceSide& s : options_.body) body = body || (e.segment == s.segment - 1 && e.side == s.side);
-    is_body_edge_.push_back(body);
-  }
+  laplace_ = std::make_unique<flow::LaplaceSolver>(L, bc, options_.wake);
+  for (const auto& e : laplace_->boundary_edges())
+    is_body_edge_.push_back(std::find(options_.body.begin(), options_.body.end(), e.side) != options_.body.end());
   // The unified cut: a piece continues the previous one where they overlap (the end of
   // one piece lies in the overlap strip of the next connection: one or two shared points).
-  for (int c = 0; c < static_cast<int>(cuts.size()); ++c) {
+  for (int c = 0; c < static_cast<int>(options_.wake.size()); ++c) {
     const auto& pts = laplace_->cut_points(c);
     std::vector<int> index;
     for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -71,7 +62,7 @@ FlowSurfaceSolver::FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions opt
         continue;
       }
       SEGWAVE_REQUIRE(c == 0 || k > 0,
-                      "wake: " << grid::side_label(options_.wake[c].segment, options_.wake[c].side)
+                      "wake: " << grid::side_label(options_.wake[c])
                                << " does not start on the previous piece of the cut");
       index.push_back(static_cast<int>(wake_points_.size()));
       wake_points_.push_back(pts[k]);
@@ -83,7 +74,7 @@ FlowSurfaceSolver::FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions opt
     const std::vector<double> zero(static_cast<std::size_t>(L.n_points()), 0.0);
     const flow::BodySurface b =
         flow::body_surface(*laplace_, grid_->coordinates(), zero, piece_jumps(std::vector<double>(wake_points_.size(), 0.0)),
-                           body_pieces_, 0.0, options_.sharp_trailing_edge);
+                           options_.body, 0.0, options_.sharp_trailing_edge);
     SEGWAVE_REQUIRE(b.points.front() == wake_points_.front(),
                     "wake: the cut starts at point " << wake_points_.front() << ", but the body loop at point "
                                                      << b.points.front() << "; list the body sides from the trailing edge");
@@ -174,9 +165,9 @@ SurfaceFlow FlowSurfaceSolver::solve(const FreeSurfaceState& state, double U) {
     d1.jumps = piece_jumps(b);
     sol = laplace_->solve(std::vector<flow::LaplaceData>{d0, d1});
     const flow::BodySurface b0 =
-        flow::body_surface(*laplace_, xy, sol[0], d0.jumps, body_pieces_, U, options_.sharp_trailing_edge);
+        flow::body_surface(*laplace_, xy, sol[0], d0.jumps, options_.body, U, options_.sharp_trailing_edge);
     const flow::BodySurface b1 =
-        flow::body_surface(*laplace_, xy, sol[1], d1.jumps, body_pieces_, 0.0, options_.sharp_trailing_edge);
+        flow::body_surface(*laplace_, xy, sol[1], d1.jumps, options_.body, 0.0, options_.sharp_trailing_edge);
     gamma_te = kutta(b0, b1, state.time);
     phi_ = std::move(sol[0]);
     for (std::size_t g = 0; g < phi_.size(); ++g) phi_[g] += gamma_te * sol[1][g];
@@ -203,8 +194,8 @@ SurfaceFlow FlowSurfaceSolver::solve(const FreeSurfaceState& state, double U) {
     out.w[k] = (phi_n * std::sqrt(q) + px[k] * ex[k]) / q;
   }
   out.wake_jump = std::move(jump);
-  if (!body_pieces_.empty()) {
-    body_ = flow::body_surface(*laplace_, xy, phi_, jumps_, body_pieces_, U, options_.sharp_trailing_edge);
+  if (!options_.body.empty()) {
+    body_ = flow::body_surface(*laplace_, xy, phi_, jumps_, options_.body, U, options_.sharp_trailing_edge);
     out.circulation = lifting() ? gamma_te * body_.orientation : 0.0;
     if (state.time == state.wake_time) forces(state.time, out);
   }

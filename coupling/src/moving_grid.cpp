@@ -9,26 +9,26 @@
 
 namespace segwave::coupling {
 
-MovingGrid::MovingGrid(grid::GridSpec spec, const std::vector<SurfaceSide>& surface, grid::GenerationOptions options)
+MovingGrid::MovingGrid(grid::GridSpec spec, const std::vector<grid::SideRef>& surface, grid::GenerationOptions options)
     : spec_(std::move(spec)),
       linking_(grid::Linking::build(spec_)),
       generator_(linking_),
       options_(options) {
   std::vector<std::string> problems;
-  for (const SurfaceSide& s : surface) {
-    if (s.segment < 1 || s.segment > spec_.n_segments()) {
-      problems.push_back("free surface: segment " + std::to_string(s.segment) + " does not exist");
+  for (const grid::SideRef& s : surface) {
+    if (s.segment < 0 || s.segment >= spec_.n_segments()) {
+      problems.push_back("free surface: segment " + std::to_string(s.segment + 1) + " does not exist");
       continue;
     }
-    if (!spec_.segment(s.segment).side(s.side).fixed())
-      problems.push_back("free surface: " + grid::side_label(s.segment, s.side) + " is not a fixed side");
+    if (!spec_.segments[s.segment].side(s.side).fixed())
+      problems.push_back("free surface: " + grid::side_label(s) + " is not a fixed side");
   }
   if (surface.empty()) problems.push_back("free surface: no sides given");
   if (!problems.empty()) throw InputError(spec_.source, std::move(problems));
 
   xy_ = grid::initial_coordinates(spec_, linking_);
-  for (const SurfaceSide& s : surface)
-    for (int g : linking_.side_points(s.segment - 1, s.side))
+  for (const grid::SideRef& s : surface)
+    for (int g : linking_.side_points(s))
       if (std::find(ids_.begin(), ids_.end(), g) == ids_.end()) ids_.push_back(g);
   std::sort(ids_.begin(), ids_.end(), [&](int a, int b) { return xy_.x[a] < xy_.x[b]; });
   for (int g : ids_) {

@@ -42,7 +42,7 @@ double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
   const Linking& L = solver.linking();
   double v = phi[L.global(s, i, j)];
   for (std::size_t c = 0; c < solver.cuts().size() && c < jumps.size(); ++c) {
-    const WakeCut& cut = solver.cuts()[c];
+    const grid::SideRef& cut = solver.cuts()[c];
     if (cut.segment != s || jumps[c].empty()) continue;
     if (depth_from(L, s, cut.side, i, j) <= 1) {
       v += jumps[c][along(cut.side, i, j)];
@@ -94,14 +94,8 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
 }
 
 BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
-                         const std::vector<std::vector<double>>& jumps, int segment, Side side, double U,
-                         bool sharp_edge) {
-  return body_surface(solver, xy, phi, jumps, std::vector<BodySide>{{segment, side}}, U, sharp_edge);
-}
-
-BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
-                         const std::vector<std::vector<double>>& jumps, const std::vector<BodySide>& pieces, double U,
-                         bool sharp_edge) {
+                         const std::vector<std::vector<double>>& jumps, const std::vector<grid::SideRef>& pieces,
+                         double U, bool sharp_edge) {
   const Linking& L = solver.linking();
   BodySurface b;
   SEGWAVE_REQUIRE(!pieces.empty(), "flow: a body needs at least one side");
@@ -119,8 +113,7 @@ BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, con
       if (piece > 0 && k == 0) {
         // The next piece starts where it overlaps the previous one: drop the overlap.
         const auto it = std::find(b.points.begin() + 1, b.points.end(), g);
-        SEGWAVE_REQUIRE(it != b.points.end(), "flow: body side " << piece + 1 << " (segment " << segment + 1 << ", "
-                                                                 << grid::side_name(side)
+        SEGWAVE_REQUIRE(it != b.points.end(), "flow: body side " << piece + 1 << " (" << grid::side_label(pieces[piece])
                                                                  << ") does not continue the previous one");
         const auto keep = static_cast<std::size_t>(it - b.points.begin());
         b.points.resize(keep);
@@ -135,8 +128,7 @@ BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, con
     }
   }
   const int N = static_cast<int>(b.points.size()) - 1;
-  SEGWAVE_REQUIRE(N >= 3, "flow: body on segment " << pieces[0].segment + 1 << " side "
-                                                   << grid::side_name(pieces[0].side) << " has fewer than 4 points");
+  SEGWAVE_REQUIRE(N >= 3, "flow: the body on " << grid::side_label(pieces[0]) << " has fewer than 4 points");
   for (int k = 0; k <= N; ++k) {
     b.x.push_back(xy.x[b.points[k]]);
     b.y.push_back(xy.y[b.points[k]]);

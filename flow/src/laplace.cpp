@@ -139,7 +139,7 @@ LaplaceSolver::~LaplaceSolver() = default;
 LaplaceSolver::LaplaceSolver(LaplaceSolver&&) noexcept = default;
 LaplaceSolver& LaplaceSolver::operator=(LaplaceSolver&&) noexcept = default;
 
-LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, std::vector<WakeCut> cuts)
+LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, std::vector<grid::SideRef> cuts)
     : linking_(&linking), conditions_(std::move(conditions)), cuts_(std::move(cuts)) {
   const Linking& L = linking;
   const int np = L.n_points();
@@ -147,7 +147,7 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
                   "flow: side conditions for " << conditions_.size() << " segments, the grid has " << L.n_segments());
 
   // Fixed sides: which side each boundary edge lies on; Dirichlet points.
-  std::unordered_map<std::uint64_t, std::pair<int, Side>> side_of_edge;
+  std::unordered_map<std::uint64_t, grid::SideRef> side_of_edge;
   std::vector<char> dirichlet(static_cast<std::size_t>(np), 0);
   bool any_dirichlet = false;
   for (int s = 0; s < L.n_segments(); ++s)
@@ -157,7 +157,7 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
       bool fixed = !pts.empty();
       for (int g : pts) fixed = fixed && g >= 0 && L.kind(g) == grid::PointKind::Fixed;
       if (!fixed) continue;
-      for (std::size_t k = 0; k + 1 < pts.size(); ++k) side_of_edge.emplace(edge_key(pts[k], pts[k + 1]), std::pair{s, side});
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) side_of_edge.emplace(edge_key(pts[k], pts[k + 1]), grid::SideRef{s, side});
       if (conditions_[s][grid::side_index(side)] == BcType::Dirichlet) {
         for (int g : pts) dirichlet[g] = 1;
         any_dirichlet = true;
@@ -205,8 +205,8 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
         SEGWAVE_REQUIRE(it != side_of_edge.end(),
                         "flow: boundary edge between points " << a << " and " << b << " lies on no fixed side");
         BoundaryEdge edge;
-        edge.a = a, edge.b = b, edge.segment = it->second.first, edge.side = it->second.second;
-        edge.type = conditions_[edge.segment][grid::side_index(edge.side)];
+        edge.a = a, edge.b = b, edge.side = it->second;
+        edge.type = conditions_[edge.side.segment][grid::side_index(edge.side.side)];
         edges_.push_back(edge);
         edge_element_.push_back(e);
       }
@@ -216,12 +216,12 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
   // Cuts: B-side elements and their shifted nodes.
   std::vector<std::unordered_map<int, int>> cut_k(cuts_.size());
   for (std::size_t c = 0; c < cuts_.size(); ++c) {
-    const WakeCut& cut = cuts_[c];
+    const grid::SideRef& cut = cuts_[c];
     SEGWAVE_REQUIRE(cut.segment >= 0 && cut.segment < L.n_segments(), "flow: wake cut on segment " << cut.segment + 1
                                                                       << " of " << L.n_segments());
-    cut_points_.push_back(L.side_points(cut.segment, cut.side, 1));
+    cut_points_.push_back(L.side_points(cut, 1));
     for (std::size_t k = 0; k < cut_points_[c].size(); ++k) cut_k[c][cut_points_[c][k]] = static_cast<int>(k);
-    const auto d0 = L.side_points(cut.segment, cut.side, 0), d2 = L.side_points(cut.segment, cut.side, 2);
+    const auto d0 = L.side_points(cut, 0), d2 = L.side_points(cut, 2);
     const std::unordered_set<int> s0(d0.begin(), d0.end()), s2(d2.begin(), d2.end());
     for (int e = 0; e < static_cast<int>(L.cells().size()); ++e) {
       const Element& el = elements_[e];

@@ -23,8 +23,8 @@ SideConditions conditions_of(const grid::Linking& L, const SideBcs& sides) {
   return c;
 }
 
-std::vector<WakeCut> cuts_of(const SteadyCase& p) {
-  std::vector<WakeCut> c;
+std::vector<grid::SideRef> cuts_of(const SteadyCase& p) {
+  std::vector<grid::SideRef> c;
   if (p.cut) c.push_back(*p.cut);
   c.insert(c.end(), p.cut_continuations.begin(), p.cut_continuations.end());
   return c;
@@ -36,9 +36,9 @@ SteadySolver::SteadySolver(const grid::Linking& linking, SteadyCase problem)
     : case_(std::move(problem)), laplace_(linking, conditions_of(linking, case_.sides), cuts_of(case_)) {
   SEGWAVE_REQUIRE(!case_.kutta || case_.cut, "flow: the Kutta condition needs a wake cut");
   SEGWAVE_REQUIRE(case_.cut || case_.cut_continuations.empty(), "flow: cut continuations without a cut");
-  SEGWAVE_REQUIRE(!case_.kutta || case_.body_segment >= 0, "flow: the Kutta condition needs a body");
-  SEGWAVE_REQUIRE(case_.body_segment < linking.n_segments(), "flow: body on segment " << case_.body_segment + 1
-                                                                 << " of " << linking.n_segments());
+  SEGWAVE_REQUIRE(!case_.kutta || case_.body, "flow: the Kutta condition needs a body");
+  SEGWAVE_REQUIRE(!case_.body || case_.body->segment < linking.n_segments(),
+                  "flow: body on segment " << case_.body->segment + 1 << " of " << linking.n_segments());
   SEGWAVE_REQUIRE(case_.U != 0.0, "flow: the stream speed U must not be 0");
 }
 
@@ -55,8 +55,9 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
 
   // Body orientation (the sense of increasing k) for the vortex far field.
   const std::vector<double> zero(static_cast<std::size_t>(np), 0.0);
-  const bool has_body = case_.body_segment >= 0;
-  std::vector<BodySide> body_pieces{{case_.body_segment, case_.body_side}};
+  const bool has_body = case_.body.has_value();
+  std::vector<grid::SideRef> body_pieces;
+  if (has_body) body_pieces.push_back(*case_.body);
   body_pieces.insert(body_pieces.end(), case_.body_continuations.begin(), case_.body_continuations.end());
   const double sense = has_body ? body_surface(laplace_, xy, zero, {}, body_pieces, U,
                                                case_.sharp_trailing_edge)
@@ -66,7 +67,7 @@ SteadyResult SteadySolver::solve(const grid::Coordinates& xy) {
   // Right-hand sides: phi_0 (U, no jump) and phi_1 (unit jump, U = 0).
   LaplaceData d0, d1;
   d0.flux = [this, U](const BoundaryEdge& e, double, double) {
-    const SideBc& bc = case_.sides[e.segment][grid::side_index(e.side)];
+    const SideBc& bc = case_.sides[e.side.segment][grid::side_index(e.side.side)];
     if (bc.kind == SideBc::Kind::Body) return -U * e.nx;
     if (bc.kind == SideBc::Kind::Flux) return bc.value;
     return 0.0;

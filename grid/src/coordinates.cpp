@@ -49,7 +49,7 @@ void set_fixed_points(const GridSpec& spec, const Linking& linking, Coordinates&
   const auto& src = linking.fixed_sources();
   for (int g = 0; g < linking.n_points(); ++g) {
     if (linking.kind(g) != PointKind::Fixed) continue;
-    const Point p = spec.segments[src[g].segment].side(src[g].side).points[src[g].k];
+    const Point p = spec.segments[src[g].side.segment].side(src[g].side.side).points[src[g].k];
     xy.x[g] = p.x;
     xy.y[g] = p.y;
   }

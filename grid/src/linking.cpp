@@ -71,11 +71,12 @@ struct ArrayHash {
 
 }  // namespace
 
-std::vector<int> Linking::side_points(int s, Side side, int depth) const {
-  const int n = (side == Side::East || side == Side::West) ? jl_[s] : il_[s];
+std::vector<int> Linking::side_points(SideRef ref, int depth) const {
+  const int s = ref.segment;
+  const int n = (ref.side == Side::East || ref.side == Side::West) ? jl_[s] : il_[s];
   std::vector<int> out(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
-    const LocalPoint p = side_local(s, il_[s], jl_[s], side, k, depth);
+    const LocalPoint p = side_local(s, il_[s], jl_[s], ref.side, k, depth);
     out[k] = global(s, p.i, p.j);
   }
   return out;
@@ -241,7 +242,7 @@ Linking Linking::build(const GridSpec& spec) {
     for (const SideSpec& sd : seg.sides)
       for (const Point& p : sd.points) scale = std::max({scale, std::abs(p.x), std::abs(p.y)});
   const double tol = 1e-9 * std::max(scale, 1.0);
-  L.fixed_source_.assign(static_cast<std::size_t>(n_global), {-1, Side::East, -1});
+  L.fixed_source_.assign(static_cast<std::size_t>(n_global), SidePoint{{-1, Side::East}, -1});
   for (int s = 0; s < n_seg; ++s) {
     const SegmentSpec& seg = spec.segments[s];
     for (Side side : all_sides) {
@@ -251,19 +252,19 @@ Linking Linking::build(const GridSpec& spec) {
         const LocalPoint p = at_side(s, side, k, 0);
         const int g = L.global(s, p.i, p.j);
         if (g < 0) continue;
-        FixedSource& src = L.fixed_source_[g];
-        if (src.segment < 0) {
-          src = {s, side, k};
+        SidePoint& src = L.fixed_source_[g];
+        if (src.side.segment < 0) {
+          src = {{s, side}, k};
           L.kind_[g] = PointKind::Fixed;
           continue;
         }
-        const Point a = spec.segments[src.segment].side(src.side).points[src.k];
+        const Point a = spec.segments[src.side.segment].side(src.side.side).points[src.k];
         const Point b = sd.points[k];
         if (std::hypot(a.x - b.x, a.y - b.y) > tol) {
           std::ostringstream m;
           m.precision(10);
-          m << side_label(s + 1, side) << ", point " << k + 1 << " (" << b.x << ", " << b.y << ") and "
-            << side_label(src.segment + 1, src.side) << ", point " << src.k + 1 << " (" << a.x << ", " << a.y
+          m << side_label(SideRef{s, side}) << ", point " << k + 1 << " (" << b.x << ", " << b.y << ") and "
+            << side_label(src.side) << ", point " << src.k + 1 << " (" << a.x << ", " << a.y
             << ") are the same grid point but their fixed data differ";
           problems.push_back(m.str());
         }

@@ -30,14 +30,12 @@ int main(int argc, char** argv) {
     coupling::MovingGrid grid(c.spec, c.flow.surface, c.flow.generation);
     const grid::Linking& L = grid.linking();
     flow::SideConditions bc = flow::all_neumann(L);
-    for (const auto& s : c.flow.surface) bc[s.segment - 1][grid::side_index(s.side)] = flow::BcType::Dirichlet;
+    for (const auto& s : c.flow.surface) bc[s.segment][grid::side_index(s.side)] = flow::BcType::Dirichlet;
     flow::LaplaceSolver laplace(L, bc);
     const auto& edges = laplace.boundary_edges();
     std::vector<char> body;
     for (const auto& e : edges) {
-      bool b = false;
-      for (const auto& s : c.flow.body) b = b || (e.segment == s.segment - 1 && e.side == s.side);
-      body.push_back(b);
+      body.push_back(std::find(c.flow.body.begin(), c.flow.body.end(), e.side) != c.flow.body.end());
     }
     const grid::Coordinates& xy = grid.coordinates();
     laplace.assemble(xy);

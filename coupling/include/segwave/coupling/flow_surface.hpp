@@ -41,15 +41,15 @@ namespace segwave::coupling {
 std::vector<double> lumped_lengths(const grid::Coordinates& xy, const std::vector<int>& points);
 
 struct FlowSurfaceOptions {
-  std::vector<SurfaceSide> surface;       ///< fixed sides that form the free surface
+  std::vector<grid::SideRef> surface;     ///< fixed sides that form the free surface
   /// Fixed sides with the body condition. For forces and the Kutta condition they must
   /// form the body loop in order (each piece starting on the previous one; a lifting body
   /// starting at the trailing edge).
-  std::vector<SurfaceSide> body;
-  /// Wake cut pieces (1-based segment, side of the M connection whose segment is the B
-  /// side), from the trailing edge (first point of the first piece) to the downstream end;
-  /// empty: a non-lifting body (no circulation).
-  std::vector<SurfaceSide> wake;
+  std::vector<grid::SideRef> body;
+  /// Wake cut pieces (the M connection named by the segment on the cut's B side), from the
+  /// trailing edge (first point of the first piece) to the downstream end; empty: a
+  /// non-lifting body (no circulation).
+  std::vector<grid::SideRef> wake;
   bool sharp_trailing_edge = true;        ///< one-sided body differences at the loop's ends
   /// U(t): the distance the wake travels within a stage (empty: U of the stage times tau).
   std::function<double(double)> speed;
@@ -90,7 +90,6 @@ class FlowSurfaceSolver : public SurfaceSolver {
   std::unique_ptr<MovingGrid> grid_;
   std::unique_ptr<flow::LaplaceSolver> laplace_;
   std::vector<char> is_body_edge_;
-  std::vector<flow::BodySide> body_pieces_;
   std::vector<int> wake_points_;                 ///< global points of the cut, trailing edge first
   std::vector<std::vector<int>> wake_index_;     ///< per piece and cut point: index into wake_points_
   std::vector<double> phi_;

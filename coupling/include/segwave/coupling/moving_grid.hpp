@@ -14,17 +14,12 @@
 
 namespace segwave::coupling {
 
-struct SurfaceSide {
-  int segment = 0;  ///< 1-based
-  grid::Side side = grid::Side::North;
-};
-
 class MovingGrid {
  public:
   /// The surface sides must be fixed sides whose points (merged across the overlaps)
   /// have strictly increasing x; throws InputError naming the side otherwise. The grid is
   /// generated once here (from the spec's initialisation) with `options`.
-  MovingGrid(grid::GridSpec spec, const std::vector<SurfaceSide>& surface, grid::GenerationOptions options);
+  MovingGrid(grid::GridSpec spec, const std::vector<grid::SideRef>& surface, grid::GenerationOptions options);
   MovingGrid(const MovingGrid&) = delete;
   MovingGrid& operator=(const MovingGrid&) = delete;
 

@@ -34,21 +34,14 @@ struct BodySurface {
   bool closed = false;
   double orientation = 1.0;          ///< +1: the loop runs counter-clockwise
 };
+/// The body along fixed sides in order (one side, or e.g. the upper and the lower half of
+/// an O-ring of two segments): each piece continues where it overlaps the previous one (its
+/// first point must be on the previous piece), and the loop stops where point 0 recurs.
 /// sharp_edge: the loop ends at a sharp trailing edge: one-sided differences at k = 0 and N
 /// (the velocity differs on both sides); otherwise a closed loop is differenced periodically.
 BodySurface body_surface(const LaplaceSolver& solver, const grid::Coordinates& xy, const std::vector<double>& phi,
-                         const std::vector<std::vector<double>>& jumps, int segment, grid::Side side, double U,
-                         bool sharp_edge);
-/// A body along several fixed sides in order (e.g. the upper and the lower half of an
-/// O-ring of two segments): each piece continues where it overlaps the previous one (its
-/// first point must be on the previous piece), and the loop stops where point 0 recurs.
-struct BodySide {
-  int segment = 0;  ///< 0-based
-  grid::Side side = grid::Side::South;
-};
-BodySurface body_surface(const LaplaceSolver& solver, const grid::Coordinates& xy, const std::vector<double>& phi,
-                         const std::vector<std::vector<double>>& jumps, const std::vector<BodySide>& pieces, double U,
-                         bool sharp_edge);
+                         const std::vector<std::vector<double>>& jumps, const std::vector<grid::SideRef>& pieces,
+                         double U, bool sharp_edge);
 
 /// Force coefficients from the pressure on the body polygon (trapezoidal cp on each edge):
 /// C_F = -(1 / chord) sum cp n ds, n out of the body. Stream in +x: drag = x, lift = y.

@@ -16,7 +16,7 @@
 /// along the side's edges with 2-point Gauss) or Dirichlet (values eliminated symmetrically).
 /// Without any Dirichlet point the constant is fixed by phi = 0 at the pinned point 0.
 ///
-/// Wake cuts: a cut lies on an M connection (segment s, side sigma), along the line at
+/// Wake cuts: a cut lies on an M connection (a grid::SideRef: segment s, side sigma), along the line at
 /// depth 1 of that side (= the partner's matched side). The B side of the cut is the
 /// interior of s (cells between depth 1 and 2 of sigma), the A side the partner's interior.
 /// The potential stored at a cut point is the A-side value; phi_B = phi_A + jump[k], k the
@@ -42,17 +42,10 @@ using SideConditions = std::vector<std::array<BcType, 4>>;
 /// All sides Neumann.
 SideConditions all_neumann(const grid::Linking& linking);
 
-/// A wake cut on the M connection (segment, side); see the file comment.
-struct WakeCut {
-  int segment = 0;  ///< 0-based segment owning side sigma (the B side)
-  grid::Side side = grid::Side::East;
-};
-
 /// A boundary edge: an edge of exactly one element, on a fixed side.
 struct BoundaryEdge {
-  int a = 0, b = 0;  ///< global points
-  int segment = 0;   ///< fixed side it lies on: 0-based segment ...
-  grid::Side side = grid::Side::South;  ///< ... and side
+  int a = 0, b = 0;     ///< global points
+  grid::SideRef side;   ///< the fixed side it lies on
   double nx = 0.0, ny = 0.0;            ///< unit normal out of the fluid domain (current geometry)
   double length = 0.0;
   BcType type = BcType::Neumann;
@@ -73,7 +66,8 @@ struct LaplaceData {
 class LaplaceSolver {
  public:
   /// Topology: pattern, Dirichlet points, cut bookkeeping and the symbolic factorisation.
-  LaplaceSolver(const grid::Linking& linking, SideConditions conditions, std::vector<WakeCut> cuts = {});
+  /// Each cut is the M connection (segment s, side sigma) whose segment s is the cut's B side.
+  LaplaceSolver(const grid::Linking& linking, SideConditions conditions, std::vector<grid::SideRef> cuts = {});
   ~LaplaceSolver();
   LaplaceSolver(LaplaceSolver&&) noexcept;
   LaplaceSolver& operator=(LaplaceSolver&&) noexcept;
@@ -110,7 +104,7 @@ class LaplaceSolver {
   long n_nonzeros() const;
   bool is_dirichlet(int g) const { return unknown_[g] < 0; }
   const std::vector<BoundaryEdge>& boundary_edges() const { return edges_; }
-  const std::vector<WakeCut>& cuts() const { return cuts_; }
+  const std::vector<grid::SideRef>& cuts() const { return cuts_; }
   /// Global points of cut c in normal order along its side (the jump's index k).
   const std::vector<int>& cut_points(int c) const { return cut_points_[c]; }
   /// Point pinned to 0 when there is no Dirichlet side (-1 otherwise).
@@ -126,7 +120,7 @@ class LaplaceSolver {
 
   const grid::Linking* linking_;
   SideConditions conditions_;
-  std::vector<WakeCut> cuts_;
+  std::vector<grid::SideRef> cuts_;
   std::vector<std::vector<int>> cut_points_;
   std::vector<int> unknown_;  ///< per global point: unknown index or -1 (Dirichlet)
   int n_unknowns_ = 0;

@@ -31,15 +31,15 @@ using SideBcs = std::vector<std::array<SideBc, 4>>;
 struct SteadyCase {
   double U = 1.0;
   SideBcs sides;             ///< per segment, indexed by side_index()
-  int body_segment = 0;      ///< the body is this fixed side (a closed loop for a lifting body); -1: none
-                             ///< (no surface, forces or Kutta condition; vortex sense +1)
-  grid::Side body_side = grid::Side::South;
-  std::vector<BodySide> body_continuations;  ///< further sides continuing the body loop (body_surface)
-  std::optional<WakeCut> cut;  ///< from the trailing edge (point 0 of the body) towards the far field
+  /// The body is this fixed side (a closed loop for a lifting body); none: no surface,
+  /// forces or Kutta condition (vortex sense +1).
+  std::optional<grid::SideRef> body = grid::SideRef{0, grid::Side::South};
+  std::vector<grid::SideRef> body_continuations;  ///< further sides continuing the body loop (body_surface)
+  std::optional<grid::SideRef> cut;  ///< from the trailing edge (point 0 of the body) towards the far field
   /// Further cuts continuing `cut` across other connections to the far field (a cut line
   /// crossing several segments); each carries the same jump J (steady). Consecutive pieces
   /// share their end points, whose jumps must agree.
-  std::vector<WakeCut> cut_continuations;
+  std::vector<grid::SideRef> cut_continuations;
   bool kutta = true;           ///< else the circulation below is imposed
   double circulation = 0.0;    ///< counter-clockwise, used when !kutta
   grid::Point vortex_centre{0.0, 0.0};

@@ -52,6 +52,12 @@ struct Cell {
   LocalPoint origin;            ///< (segment, i, j) of its first corner
 };
 
+/// Point k (normal order, 0-based) of a side.
+struct SidePoint {
+  SideRef side;
+  int k = 0;
+};
+
 /// Stencil slots of an interior point: slot = (di + 1) + 3 (dj + 1), di, dj in {-1, 0, 1}.
 inline constexpr int stencil_slot(int di, int dj) { return (di + 1) + 3 * (dj + 1); }
 
@@ -74,8 +80,10 @@ class Linking {
   std::span<const int> segment_points(int s) const {
     return {local_to_global_.data() + offset_[s], static_cast<std::size_t>(il_[s] * jl_[s])};
   }
-  /// Global indices along a side, in normal order (size: its number of points).
-  std::vector<int> side_points(int s, Side side, int depth = 0) const;
+  /// Global indices along a side, in normal order (size: its number of points); depth 0 is
+  /// the side itself, depth d the d-th line inside the segment parallel to it.
+  std::vector<int> side_points(SideRef side, int depth = 0) const;
+  std::vector<int> side_points(int s, Side side, int depth = 0) const { return side_points(SideRef{s, side}, depth); }
 
   PointKind kind(int g) const { return kind_[g]; }
   /// Host (segment, i, j) of an interior point.
@@ -94,13 +102,9 @@ class Linking {
   const std::vector<std::vector<int>>& junction_polygons() const { return polygons_; }
   /// Local ghost points (segment corners at irregular junctions).
   const std::vector<LocalPoint>& ghosts() const { return ghosts_; }
-  /// Where each fixed point's coordinates come from: (segment 0-based, side, k).
-  struct FixedSource {
-    int segment;
-    Side side;
-    int k;
-  };
-  const std::vector<FixedSource>& fixed_sources() const { return fixed_source_; }
+  /// Where each fixed point's coordinates come from: point k of a fixed side's data (per
+  /// global point; side.segment = -1 for points that are not fixed).
+  const std::vector<SidePoint>& fixed_sources() const { return fixed_source_; }
 
  private:
   std::vector<int> il_, jl_, offset_;
@@ -116,7 +120,7 @@ class Linking {
   std::vector<Cell> cells_;
   std::vector<std::vector<int>> polygons_;
   std::vector<LocalPoint> ghosts_;
-  std::vector<FixedSource> fixed_source_;  ///< per global point (meaningful for Fixed)
+  std::vector<SidePoint> fixed_source_;  ///< per global point (meaningful for Fixed)
 };
 
 /// Local (i, j) of point k along a side at a depth (0 = on the side, 1 = first interior line).

@@ -26,7 +26,7 @@ namespace {
 struct Problem {
   grid::Linking linking;
   grid::Coordinates xy;
-  flow::SideConditions sides;
+  flow::BoundaryConditions sides;
 };
 
 Problem o_grid(int n) {
@@ -57,8 +57,8 @@ Problem o_grid(int n) {
       p.xy.x[g] = radius(j) * std::cos(2 * pi * i / n);
       p.xy.y[g] = radius(j) * std::sin(2 * pi * i / n);
     }
-  p.sides = flow::all_neumann(p.linking);
-  p.sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  p.sides = flow::BoundaryConditions(p.linking.n_segments());
+  p.sides[{0, Side::North}].kind = flow::SideCondition::Kind::Potential;
   return p;
 }
 

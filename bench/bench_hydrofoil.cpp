@@ -26,9 +26,9 @@ void step_cost(benchmark::State& state) {
   const std::string deck = std::string(SEGWAVE_SOURCE_DIR) + "/" + decks[state.range(0)];
   FlowSurfaceOptions o;
   o.surface = {{12, grid::Side::North}, {11, grid::Side::North}, {10, grid::Side::North}};
-  o.body = {{3, grid::Side::South}, {4, grid::Side::South}, {0, grid::Side::South}, {1, grid::Side::South},
-            {2, grid::Side::South}};
-  o.wake = {{2, grid::Side::East}, {9, grid::Side::South}};
+  o.body.sides = {{3, grid::Side::South}, {4, grid::Side::South}, {0, grid::Side::South}, {1, grid::Side::South},
+                  {2, grid::Side::South}};
+  o.body.cut = {{2, grid::Side::East}, {9, grid::Side::South}};
   o.generation.tolerance = 1e-5;  // as the hydrofoil cases
   FreeSurfaceParameters p;
   p.speed = speed_history(0.8, 0.0);

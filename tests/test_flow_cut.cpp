@@ -46,8 +46,8 @@ double varying_jump_error(int n) {
   for (int k = 0; k < n; ++k) body.push_back({std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)});
   const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1);
   const grid::Linking& L = og.linking;
-  auto sides = flow::all_neumann(L);
-  sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::BoundaryConditions sides(L.n_segments());
+  sides[{0, Side::North}].kind = flow::SideCondition::Kind::Potential;
   flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}});
   solver.assemble(og.xy);
   const auto& cut = solver.cut_points(0);
@@ -120,8 +120,8 @@ struct PhiGradErrors {
 PhiGradErrors two_segment_cylinder(int n, double gamma) {
   const TwoSegment t = two_segment_annulus(n);
   const grid::Linking& L = t.linking;
-  auto sides = flow::all_neumann(L);
-  for (auto& s : sides) s[grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::BoundaryConditions sides(L.n_segments());
+  for (int s = 0; s < L.n_segments(); ++s) sides[{s, Side::North}].kind = flow::SideCondition::Kind::Potential;
   flow::LaplaceSolver solver(L, sides, {grid::SideRef{1, Side::East}});
   solver.assemble(t.xy);
   const auto& cut = solver.cut_points(0);
@@ -136,7 +136,7 @@ PhiGradErrors two_segment_cylinder(int n, double gamma) {
   for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = exact(t.xy.x[g], t.xy.y[g], th_point(g));
   d.jumps = {std::vector<double>(cut.size(), gamma)};
   const auto phi = solver.solve(d);
-  const auto grad = flow::point_gradient(solver, t.xy, phi, d.jumps);
+  const auto grad = flow::point_gradient(solver, t.xy, {phi, d.jumps});
   PhiGradErrors e;
   for (int g = 0; g < L.n_points(); ++g) {
     const double x = t.xy.x[g], y = t.xy.y[g], r2 = x * x + y * y;
@@ -172,8 +172,8 @@ TEST(FlowCut, CutBetweenTwoSegmentsIsSecondOrder) {
 TEST(FlowCut, ReassemblyOnAMovedGridMatchesAFreshSolver) {
   TwoSegment t = two_segment_annulus(64);
   const grid::Linking& L = t.linking;
-  auto sides = flow::all_neumann(L);
-  for (auto& s : sides) s[grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::BoundaryConditions sides(L.n_segments());
+  for (int s = 0; s < L.n_segments(); ++s) sides[{s, Side::North}].kind = flow::SideCondition::Kind::Potential;
   flow::LaplaceSolver reused(L, sides, {grid::SideRef{1, Side::East}});
   reused.assemble(t.xy);
   for (int g = 0; g < L.n_points(); ++g)  // move the free points
@@ -243,8 +243,8 @@ TEST(FlowCut, CutCrossingTwoSegmentsIsSecondOrderAndDrivesTheSteadySolver) {
   auto errors = [&](int n) {
     const TwoSegment t = two_ring_annulus(n, n / 8 + 1, n / 8 + 2);
     const grid::Linking& L = t.linking;
-    auto sides = flow::all_neumann(L);
-    sides[1][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+    flow::BoundaryConditions sides(L.n_segments());
+    sides[{1, Side::North}].kind = flow::SideCondition::Kind::Potential;
     flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}, grid::SideRef{1, Side::East}});
     solver.assemble(t.xy);
     std::vector<int> cut(solver.cut_points(0));
@@ -261,7 +261,7 @@ TEST(FlowCut, CutCrossingTwoSegmentsIsSecondOrderAndDrivesTheSteadySolver) {
     d.jumps = {std::vector<double>(solver.cut_points(0).size(), gamma),
                std::vector<double>(solver.cut_points(1).size(), gamma)};
     const auto phi = solver.solve(d);
-    const auto grad = flow::point_gradient(solver, t.xy, phi, d.jumps);
+    const auto grad = flow::point_gradient(solver, t.xy, {phi, d.jumps});
     PhiGradErrors e;
     for (int g = 0; g < L.n_points(); ++g) {
       const double x = t.xy.x[g], y = t.xy.y[g], r2 = x * x + y * y;
@@ -283,15 +283,16 @@ TEST(FlowCut, CutCrossingTwoSegmentsIsSecondOrderAndDrivesTheSteadySolver) {
   // vortex far field; C_L = -2 Gamma / (U chord) = 2 pi with chord = 2 a = 2.
   const TwoSegment t = two_ring_annulus(128, 17, 18);
   flow::SteadyCase sc;
-  sc.sides.resize(2);
-  sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
-  sc.sides[1][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
-  sc.cut = grid::SideRef{0, Side::East};
-  sc.cut_continuations = {grid::SideRef{1, Side::East}};
-  sc.kutta = false;
+  sc.conditions = flow::BoundaryConditions(2);
+  sc.conditions[{0, Side::South}].kind = flow::SideCondition::Kind::Body;
+  sc.conditions[{1, Side::North}].kind = flow::SideCondition::Kind::Vortex;
+  sc.body.sides = {grid::SideRef{0, Side::South}};
+  sc.body.cut = {grid::SideRef{0, Side::East}};
+  sc.body.cut.push_back(grid::SideRef{1, Side::East});
+  sc.body.kutta = false;
   sc.circulation = gamma;
   sc.chord = 2.0;
-  sc.sharp_trailing_edge = false;
+  sc.body.sharp_trailing_edge = false;
   flow::SteadySolver steady(t.linking, sc);
   const flow::SteadyResult r = steady.solve(t.xy);
   std::printf("two-ring steady: CL %.6f (Kutta-Joukowski %.6f), surface circulation %.6f\n", r.lift_coefficient,
@@ -314,8 +315,8 @@ TEST(FlowCut, ReactionWithJumpsIsTheConsistentFlux) {
   for (int k = 0; k < n; ++k) body.push_back({std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)});
   const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1);
   const grid::Linking& L = og.linking;
-  auto sides = flow::all_neumann(L);
-  sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::BoundaryConditions sides(L.n_segments());
+  sides[{0, Side::North}].kind = flow::SideCondition::Kind::Potential;
   flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}});
   solver.assemble(og.xy);
   const double J = 0.7;
@@ -333,7 +334,7 @@ TEST(FlowCut, ReactionWithJumpsIsTheConsistentFlux) {
   }
   d.jumps = {std::vector<double>(cut.size(), J)};
   const auto phi = solver.solve(d);
-  const auto with = solver.reaction(phi, d.jumps), without = solver.reaction(phi);
+  const auto with = solver.reaction({phi, d.jumps}), without = solver.reaction({phi, {}});
   const auto outer = L.side_points(0, Side::North);
   double free_max = 0, free_max_without = 0, outer_sum = 0;
   for (int g = 0; g < L.n_points(); ++g) {

@@ -51,10 +51,11 @@ FoilResult foil(const grid::ConformalSection& sec, double alpha_deg, int n, doub
                                            static_cast<int>(std::lround(0.8 * n)) + 1);
   flow::SteadyCase sc;
   sc.U = 1.0;
-  sc.sides.resize(1);
-  sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
-  sc.sides[0][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
-  sc.cut = grid::SideRef{0, Side::East};
+  sc.conditions = flow::BoundaryConditions(1);
+  sc.conditions[{0, Side::South}].kind = flow::SideCondition::Kind::Body;
+  sc.conditions[{0, Side::North}].kind = flow::SideCondition::Kind::Vortex;
+  sc.body.sides = {grid::SideRef{0, Side::South}};
+  sc.body.cut = {grid::SideRef{0, Side::East}};
   sc.vortex_centre = {mid.real(), mid.imag()};
   sc.chord = chord;
   flow::SteadySolver solver(og.linking, sc);
@@ -139,14 +140,15 @@ TEST(FlowCylinderSteady, ImposedCirculationWithVortexFarField) {
   for (int k = 0; k < n; ++k) body.push_back({a * std::cos(2 * pi * k / n), a * std::sin(2 * pi * k / n)});
   const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 50.0, 105);
   flow::SteadyCase sc;
-  sc.sides.resize(1);
-  sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
-  sc.sides[0][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
-  sc.cut = grid::SideRef{0, Side::East};
-  sc.kutta = false;
+  sc.conditions = flow::BoundaryConditions(1);
+  sc.conditions[{0, Side::South}].kind = flow::SideCondition::Kind::Body;
+  sc.conditions[{0, Side::North}].kind = flow::SideCondition::Kind::Vortex;
+  sc.body.sides = {grid::SideRef{0, Side::South}};
+  sc.body.cut = {grid::SideRef{0, Side::East}};
+  sc.body.kutta = false;
   sc.circulation = gamma;
   sc.chord = 2 * a;
-  sc.sharp_trailing_edge = false;
+  sc.body.sharp_trailing_edge = false;
   flow::SteadySolver solver(og.linking, sc);
   const flow::SteadyResult r = solver.solve(og.xy);
   double vt_error = 0;
@@ -216,14 +218,14 @@ SectionGrid conformal_o_grid(const grid::ConformalSection& sec, double alpha_deg
 flow::SteadyResult section_flow(const SectionGrid& g, bool two_segments, double chord) {
   flow::SteadyCase sc;
   const int ns = two_segments ? 2 : 1;
-  sc.sides.resize(static_cast<std::size_t>(ns));
+  sc.conditions = flow::BoundaryConditions(ns);
   for (int s = 0; s < ns; ++s) {
-    sc.sides[s][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
-    sc.sides[s][grid::side_index(Side::North)].kind = flow::SideBc::Kind::Vortex;
+    sc.conditions[{s, Side::South}].kind = flow::SideCondition::Kind::Body;
+    sc.conditions[{s, Side::North}].kind = flow::SideCondition::Kind::Vortex;
   }
-  sc.body = grid::SideRef{0, Side::South};
-  if (two_segments) sc.body_continuations = {grid::SideRef{1, Side::South}};
-  sc.cut = grid::SideRef{ns - 1, Side::East};  // the connection through the trailing edge
+  sc.body.sides = {grid::SideRef{0, Side::South}};
+  if (two_segments) sc.body.sides.push_back(grid::SideRef{1, Side::South});
+  sc.body.cut = {grid::SideRef{ns - 1, Side::East}};  // the connection through the trailing edge
   sc.chord = chord;
   flow::SteadySolver solver(g.linking, sc);
   return solver.solve(g.xy);

@@ -35,7 +35,7 @@ struct Errors {
 
 // Solves the manufactured problem with Dirichlet data on the sides marked so and the
 // exact flux on the others; max errors of phi and of the point gradient.
-Errors mms_errors(const grid::Linking& L, const grid::Coordinates& xy, const flow::SideConditions& sides,
+Errors mms_errors(const grid::Linking& L, const grid::Coordinates& xy, const flow::BoundaryConditions& sides,
                   bool skip_irregular_gradient = false) {
   flow::LaplaceSolver solver(L, sides);
   solver.assemble(xy);
@@ -45,7 +45,7 @@ Errors mms_errors(const grid::Linking& L, const grid::Coordinates& xy, const flo
   d.dirichlet.resize(static_cast<std::size_t>(L.n_points()));
   for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = mms_phi(xy.x[g], xy.y[g]);
   const auto phi = solver.solve(d);
-  const auto grad = flow::point_gradient(solver, xy, phi, {});
+  const auto grad = flow::point_gradient(solver, xy, {phi, {}});
   Errors e;
   e.unknowns = solver.n_unknowns();
   for (int g = 0; g < L.n_points(); ++g) {
@@ -81,8 +81,9 @@ Errors annulus_mms(int n) {
         const int g = L.global(s, i, j);
         xy.x[g] = p.x, xy.y[g] = p.y;
       }
-  auto sides = flow::all_neumann(L);
-  for (int s : {0, 2}) sides[s].fill(flow::BcType::Dirichlet);
+  flow::BoundaryConditions sides(L.n_segments());
+  for (int s : {0, 2})
+    for (Side side : grid::all_sides) sides[{s, side}].kind = flow::SideCondition::Kind::Potential;
   return mms_errors(L, xy, sides);
 }
 
@@ -94,8 +95,8 @@ Errors polygon_mms(int N, int n) {
   grid::GenerationOptions go;
   go.tolerance = 1e-12;
   EXPECT_TRUE(gen.generate(grid::laplace_control(L), xy, go).converged);
-  auto sides = flow::all_neumann(L);
-  for (auto& s : sides) s[grid::side_index(Side::North)] = flow::BcType::Dirichlet;  // East stays Neumann
+  flow::BoundaryConditions sides(L.n_segments());
+  for (int s = 0; s < L.n_segments(); ++s) sides[{s, Side::North}].kind = flow::SideCondition::Kind::Potential;  // East stays Neumann
   return mms_errors(L, xy, sides, true);
 }
 
@@ -147,8 +148,8 @@ CylinderErrors cylinder(int n, double gamma) {
   for (int k = 0; k < n; ++k) body.push_back({std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)});
   const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1);
   const grid::Linking& L = og.linking;
-  auto sides = flow::all_neumann(L);
-  sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
+  flow::BoundaryConditions sides(L.n_segments());
+  sides[{0, Side::North}].kind = flow::SideCondition::Kind::Potential;
   flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}});
   solver.assemble(og.xy);
   auto theta = [](double x, double y) {
@@ -168,7 +169,8 @@ CylinderErrors cylinder(int n, double gamma) {
   }
   d.jumps = {std::vector<double>(cut.size(), gamma)};
   const auto phi = solver.solve(d);
-  const auto b = flow::body_surface(solver, og.xy, phi, d.jumps, {grid::SideRef{0, Side::South}}, 1.0, false);
+  const auto b =
+      flow::body_surface(solver, og.xy, {phi, d.jumps}, flow::body_loop(og.linking, {{0, Side::South}}), 1.0, false);
   CylinderErrors e;
   for (std::size_t k = 0; k < b.points.size(); ++k) {
     const double th = k + 1 == b.points.size() ? 2 * pi : theta(b.x[k], b.y[k]);
@@ -218,8 +220,8 @@ TEST(FlowLaplace, CartesianCellsGiveTheNinePointStencil) {
   spec.segments.push_back(seg);
   const grid::Linking L = grid::Linking::build(spec);
   grid::Coordinates xy = grid::initial_coordinates(spec, L);
-  flow::SideConditions sides = flow::all_neumann(L);
-  sides[0].fill(flow::BcType::Dirichlet);
+  flow::BoundaryConditions sides(L.n_segments());
+  for (Side side : grid::all_sides) sides[{0, side}].kind = flow::SideCondition::Kind::Potential;
   flow::LaplaceSolver solver(L, sides);
   solver.assemble(xy);
   ASSERT_EQ(solver.n_unknowns(), 1);

@@ -26,8 +26,8 @@ constexpr double chord = 0.203, U = 0.8;
 FlowSurfaceOptions hydrofoil_options() {
   FlowSurfaceOptions o;
   o.surface = {{12, Side::North}, {11, Side::North}, {10, Side::North}};
-  o.body = {{3, Side::South}, {4, Side::South}, {0, Side::South}, {1, Side::South}, {2, Side::South}};
-  o.wake = {{2, Side::East}, {9, Side::South}};
+  o.body.sides = {{3, Side::South}, {4, Side::South}, {0, Side::South}, {1, Side::South}, {2, Side::South}};
+  o.body.cut = {{2, Side::East}, {9, Side::South}};
   o.generation.tolerance = 1e-9;
   return o;
 }

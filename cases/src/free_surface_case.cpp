@@ -67,7 +67,7 @@ void write_csv_header(std::ofstream& f, const char* header) {
 }
 
 std::vector<postprocess::StructuredBlock> field_blocks(const coupling::FlowSurfaceSolver& solver) {
-  const std::vector<double>& phi = solver.potential();
+  const std::vector<double>& phi = solver.potential().phi;
   return segment_blocks(solver.grid().linking(), solver.grid().coordinates(), "phi",
                         [&phi](int g) { return g >= 0 && !phi.empty() ? phi[g] : 0.0; });
 }
@@ -157,9 +157,9 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
       }
     }
     c.flow.surface = sides_from(gt->get("surface"), "surface", file, problems);
-    c.flow.body = sides_from(gt->get("body"), "body", file, problems);
-    c.flow.wake = sides_from(gt->get("wake"), "wake", file, problems);
-    c.flow.sharp_trailing_edge = (*gt)["sharp_trailing_edge"].value_or(!c.flow.wake.empty());
+    c.flow.body.sides = sides_from(gt->get("body"), "body", file, problems);
+    c.flow.body.cut = sides_from(gt->get("wake"), "wake", file, problems);
+    c.flow.body.sharp_trailing_edge = (*gt)["sharp_trailing_edge"].value_or(!c.flow.body.cut.empty());
     if (c.flow.surface.empty()) problems.push_back(where(file, gt) + ": [grid] surface lists no sides");
     c.flow.generation.tolerance = (*gt)["tolerance"].value_or(1e-7);
     c.flow.generation.max_iterations = static_cast<int>((*gt)["max_iterations"].value_or(int64_t{100}));

@@ -43,7 +43,7 @@ struct RunOptions {
 // A [[boundary]] table: the condition of one fixed side.
 struct BoundaryEntry {
   grid::SideRef side{0, Side::South};
-  flow::SideBc bc;
+  flow::SideCondition bc;
   int line = 0;
 };
 
@@ -240,11 +240,11 @@ FlowCase read_case(const fs::path& file) {
         continue;
       }
       e.side.side = *side;
-      if (cond == "body") e.bc.kind = flow::SideBc::Kind::Body;
-      else if (cond == "wall") e.bc.kind = flow::SideBc::Kind::Wall;
-      else if (cond == "flux") e.bc.kind = flow::SideBc::Kind::Flux;
-      else if (cond == "potential") e.bc.kind = flow::SideBc::Kind::Potential;
-      else if (cond == "vortex") e.bc.kind = flow::SideBc::Kind::Vortex;
+      if (cond == "body") e.bc.kind = flow::SideCondition::Kind::Body;
+      else if (cond == "wall") e.bc.kind = flow::SideCondition::Kind::Wall;
+      else if (cond == "flux") e.bc.kind = flow::SideCondition::Kind::Flux;
+      else if (cond == "potential") e.bc.kind = flow::SideCondition::Kind::Potential;
+      else if (cond == "vortex") e.bc.kind = flow::SideCondition::Kind::Vortex;
       else {
         r.add(t->get("condition"), "boundary.condition: '" + cond + "' (use body, wall, flux, potential or vortex)");
         continue;
@@ -392,17 +392,21 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   const auto t1 = clock::now();
   flow::SteadyCase sc;
   sc.U = c.U;
-  sc.sides.assign(static_cast<std::size_t>(og.linking.n_segments()), std::array<flow::SideBc, 4>{});
-  for (const auto& e : c.boundaries) sc.sides[e.side.segment][grid::side_index(e.side.side)] = e.bc;
-  if (c.has_cut) sc.cut = c.cut;
-  sc.kutta = c.kutta && c.has_cut;
+  sc.conditions = flow::BoundaryConditions(og.linking.n_segments());
+  for (const auto& e : c.boundaries) sc.conditions[e.side] = e.bc;
+  if (c.has_body) {
+    sc.body.sides = {c.body};
+    sc.body.sides.insert(sc.body.sides.end(), c.body_more.begin(), c.body_more.end());
+  }
+  if (c.has_cut) {
+    sc.body.cut = {c.cut};
+    sc.body.cut.insert(sc.body.cut.end(), c.cut_more.begin(), c.cut_more.end());
+  }
+  sc.body.kutta = c.kutta && c.has_cut;
+  sc.body.sharp_trailing_edge = general ? c.sharp : c.section != "circle";
   sc.circulation = c.circulation;
   sc.vortex_centre = centre;
   sc.chord = chord;
-  sc.body = c.has_body ? std::optional<grid::SideRef>(c.body) : std::nullopt;
-  sc.body_continuations = c.body_more;
-  sc.cut_continuations = c.cut_more;
-  sc.sharp_trailing_edge = general ? c.sharp : c.section != "circle";
   const auto t2 = clock::now();
   flow::SteadySolver solver(og.linking, sc);  // topology and symbolic analysis
   const auto t3 = clock::now();
@@ -457,9 +461,6 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
       auto& phi = b.scalars["phi"];
       auto& cp = b.scalars["cp"];
       auto& vel = b.vectors["velocity"];
-      std::vector<std::vector<double>> jumps;
-      for (std::size_t k = 0; k < solver.laplace().cuts().size(); ++k)
-        jumps.push_back(std::vector<double>(solver.laplace().cut_points(static_cast<int>(k)).size(), r.jump));
       grid::segment_coordinates(L, og.xy, s, b.x, b.y);  // ghost corners completed as parallelograms
       for (int jj = 0; jj < b.nj; ++jj)
         for (int ii = 0; ii < b.ni; ++ii) {
@@ -469,7 +470,7 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
             lj = jj == 0 ? 1 : jj - 1;
           }
           const int g = L.global(s, li, lj);
-          phi.push_back(flow::local_value(solver.laplace(), r.phi, jumps, s, li, lj));
+          phi.push_back(flow::local_value(solver.laplace(), r.potential, {s, li, lj}));
           cp.push_back(r.cp[g]);
           vel[0].push_back(r.velocity.x[g]), vel[1].push_back(r.velocity.y[g]);
         }

@@ -37,10 +37,11 @@ double d_last(double h1, double h2, double f0, double f1, double f2) {  // at t2
 
 }  // namespace
 
-double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
-                   const std::vector<std::vector<double>>& jumps, int s, int i, int j) {
+double local_value(const LaplaceSolver& solver, const Potential& potential, const grid::LocalPoint& p) {
   const Linking& L = solver.linking();
-  double v = phi[L.global(s, i, j)];
+  const auto& jumps = potential.jumps;
+  const int s = p.segment, i = p.i, j = p.j;
+  double v = potential.phi[L.global(s, i, j)];
   for (std::size_t c = 0; c < solver.cuts().size() && c < jumps.size(); ++c) {
     const grid::SideRef& cut = solver.cuts()[c];
     if (cut.segment != s || jumps[c].empty()) continue;
@@ -52,9 +53,9 @@ double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
   return v;
 }
 
-PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
-                          const std::vector<std::vector<double>>& jumps) {
+PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, const Potential& potential) {
   const Linking& L = solver.linking();
+  const std::vector<double>& phi = potential.phi;
   const int np = L.n_points();
   PointField out;
   out.x.assign(static_cast<std::size_t>(np), 0.0);
@@ -83,7 +84,7 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
     };
     auto fx = [&](int i, int j) { return xy.x[L.global(s, i, j)]; };
     auto fy = [&](int i, int j) { return xy.y[L.global(s, i, j)]; };
-    auto fp = [&](int i, int j) { return local_value(solver, phi, jumps, s, i, j); };
+    auto fp = [&](int i, int j) { return local_value(solver, potential, {s, i, j}); };
     const double xi_x = derivative(true, fx), xi_y = derivative(true, fy), xi_p = derivative(true, fp);
     const double et_x = derivative(false, fx), et_y = derivative(false, fy), et_p = derivative(false, fp);
     const double det = xi_x * et_y - et_x * xi_y;
@@ -93,13 +94,9 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
   return out;
 }
 
-BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
-                         const std::vector<std::vector<double>>& jumps, const std::vector<grid::SideRef>& pieces,
-                         double U, bool sharp_edge) {
-  const Linking& L = solver.linking();
-  BodySurface b;
+BodyLoop body_loop(const Linking& L, const std::vector<grid::SideRef>& pieces) {
+  BodyLoop b;
   SEGWAVE_REQUIRE(!pieces.empty(), "flow: a body needs at least one side");
-  std::vector<grid::LocalPoint> loc;
   for (std::size_t piece = 0; piece < pieces.size() && !b.closed; ++piece) {
     const int segment = pieces[piece].segment;
     const Side side = pieces[piece].side;
@@ -117,9 +114,9 @@ BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, con
                                                                  << ") does not continue the previous one");
         const auto keep = static_cast<std::size_t>(it - b.points.begin());
         b.points.resize(keep);
-        loc.resize(keep);
+        b.local.resize(keep);
       }
-      loc.push_back(p);
+      b.local.push_back(p);
       b.points.push_back(g);
       if (b.points.size() > 1 && g == b.points.front()) {
         b.closed = true;
@@ -127,12 +124,20 @@ BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, con
       }
     }
   }
+  SEGWAVE_REQUIRE(b.points.size() >= 4, "flow: the body on " << grid::side_label(pieces[0]) << " has fewer than 4 points");
+  return b;
+}
+
+BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const Potential& potential,
+                         const BodyLoop& loop, double U, bool sharp_edge) {
+  BodySurface b;
+  b.points = loop.points;
+  b.closed = loop.closed;
   const int N = static_cast<int>(b.points.size()) - 1;
-  SEGWAVE_REQUIRE(N >= 3, "flow: the body on " << grid::side_label(pieces[0]) << " has fewer than 4 points");
   for (int k = 0; k <= N; ++k) {
     b.x.push_back(xy.x[b.points[k]]);
     b.y.push_back(xy.y[b.points[k]]);
-    b.phi.push_back(local_value(solver, phi, jumps, loc[k].segment, loc[k].i, loc[k].j));
+    b.phi.push_back(local_value(solver, potential, loop.local[k]));
   }
   b.s.assign(static_cast<std::size_t>(N + 1), 0.0);
   for (int k = 1; k <= N; ++k) b.s[k] = b.s[k - 1] + std::hypot(b.x[k] - b.x[k - 1], b.y[k] - b.y[k - 1]);

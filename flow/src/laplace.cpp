@@ -129,22 +129,16 @@ struct LaplaceSolver::Cholmod {
   }
 };
 
-SideConditions all_neumann(const Linking& linking) {
-  SideConditions c(static_cast<std::size_t>(linking.n_segments()));
-  for (auto& s : c) s.fill(BcType::Neumann);
-  return c;
-}
-
 LaplaceSolver::~LaplaceSolver() = default;
 LaplaceSolver::LaplaceSolver(LaplaceSolver&&) noexcept = default;
 LaplaceSolver& LaplaceSolver::operator=(LaplaceSolver&&) noexcept = default;
 
-LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, std::vector<grid::SideRef> cuts)
+LaplaceSolver::LaplaceSolver(const Linking& linking, BoundaryConditions conditions, std::vector<grid::SideRef> cuts)
     : linking_(&linking), conditions_(std::move(conditions)), cuts_(std::move(cuts)) {
   const Linking& L = linking;
   const int np = L.n_points();
-  SEGWAVE_REQUIRE(static_cast<int>(conditions_.size()) == L.n_segments(),
-                  "flow: side conditions for " << conditions_.size() << " segments, the grid has " << L.n_segments());
+  SEGWAVE_REQUIRE(conditions_.n_segments() == L.n_segments(), "flow: side conditions for " << conditions_.n_segments()
+                                                                 << " segments, the grid has " << L.n_segments());
 
   // Fixed sides: which side each boundary edge lies on; Dirichlet points.
   std::unordered_map<std::uint64_t, grid::SideRef> side_of_edge;
@@ -152,13 +146,11 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
   bool any_dirichlet = false;
   for (int s = 0; s < L.n_segments(); ++s)
     for (Side side : grid::all_sides) {
-      // A side is fixed when every point on it is a fixed point.
-      const auto pts = L.side_points(s, side, 0);
-      bool fixed = !pts.empty();
-      for (int g : pts) fixed = fixed && g >= 0 && L.kind(g) == grid::PointKind::Fixed;
-      if (!fixed) continue;
-      for (std::size_t k = 0; k + 1 < pts.size(); ++k) side_of_edge.emplace(edge_key(pts[k], pts[k + 1]), grid::SideRef{s, side});
-      if (conditions_[s][grid::side_index(side)] == BcType::Dirichlet) {
+      const grid::SideRef ref{s, side};
+      if (!L.is_fixed(ref)) continue;
+      const auto pts = L.side_points(ref, 0);
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) side_of_edge.emplace(edge_key(pts[k], pts[k + 1]), ref);
+      if (conditions_[ref].dirichlet()) {
         for (int g : pts) dirichlet[g] = 1;
         any_dirichlet = true;
       }
@@ -206,7 +198,7 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
                         "flow: boundary edge between points " << a << " and " << b << " lies on no fixed side");
         BoundaryEdge edge;
         edge.a = a, edge.b = b, edge.side = it->second;
-        edge.type = conditions_[edge.side.segment][grid::side_index(edge.side.side)];
+        edge.condition = conditions_[edge.side];
         edges_.push_back(edge);
         edge_element_.push_back(e);
       }
@@ -419,7 +411,7 @@ std::vector<std::vector<double>> LaplaceSolver::solve(const std::vector<LaplaceD
     // Neumann fluxes.
     if (d.flux)
       for (const BoundaryEdge& ed : edges_) {
-        if (ed.type != BcType::Neumann) continue;
+        if (ed.condition.dirichlet()) continue;
         const int ua = unknown_[ed.a], ub = unknown_[ed.b];
         for (double t : {gauss_lo, gauss_hi}) {
           const double x = (1 - t) * xy_.x[ed.a] + t * xy_.x[ed.b], y = (1 - t) * xy_.y[ed.a] + t * xy_.y[ed.b];

@@ -3,8 +3,9 @@
 
 namespace segwave::flow {
 
-std::vector<double> LaplaceSolver::reaction(const std::vector<double>& phi,
-                                            const std::vector<std::vector<double>>& jumps) const {
+std::vector<double> LaplaceSolver::reaction(const Potential& potential) const {
+  const std::vector<double>& phi = potential.phi;
+  const std::vector<std::vector<double>>& jumps = potential.jumps;
   SEGWAVE_REQUIRE(static_cast<int>(phi.size()) == linking_->n_points(),
                   "flow: reaction of " << phi.size() << " values, the grid has " << linking_->n_points());
   SEGWAVE_REQUIRE(jumps.empty() || jumps.size() == cuts_.size(),

@@ -98,6 +98,9 @@ Linking Linking::build(const GridSpec& spec) {
   for (int s = 0; s < n_seg; ++s) {
     L.il_.push_back(spec.segments[s].il);
     L.jl_.push_back(spec.segments[s].jl);
+    std::array<bool, 4> fixed{};
+    for (Side side : all_sides) fixed[side_index(side)] = spec.segments[s].side(side).fixed();
+    L.fixed_.push_back(fixed);
     L.offset_[s + 1] = L.offset_[s] + L.il_[s] * L.jl_[s];
   }
   const int n_local = L.offset_[n_seg];

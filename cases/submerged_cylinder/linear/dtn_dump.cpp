@@ -29,14 +29,10 @@ int main(int argc, char** argv) {
     const app::FreeSurfaceCase c = app::read_free_surface_case(argv[1]);
     coupling::MovingGrid grid(c.spec, c.flow.surface, c.flow.generation);
     const grid::Linking& L = grid.linking();
-    flow::SideConditions bc = flow::all_neumann(L);
-    for (const auto& s : c.flow.surface) bc[s.segment][grid::side_index(s.side)] = flow::BcType::Dirichlet;
+    flow::BoundaryConditions bc(L.n_segments());
+    bc.set(c.flow.body.sides, {flow::SideCondition::Kind::Body});
+    bc.set(c.flow.surface, {flow::SideCondition::Kind::Potential});
     flow::LaplaceSolver laplace(L, bc);
-    const auto& edges = laplace.boundary_edges();
-    std::vector<char> body;
-    for (const auto& e : edges) {
-      body.push_back(std::find(c.flow.body.begin(), c.flow.body.end(), e.side) != c.flow.body.end());
-    }
     const grid::Coordinates& xy = grid.coordinates();
     laplace.assemble(xy);
     const std::vector<int>& ids = grid.station_points();
@@ -47,15 +43,13 @@ int main(int argc, char** argv) {
     for (double x : grid.stations()) out << x << " ";
     out << "\n";
     auto write_w = [&](const std::vector<double>& phi) {
-      const std::vector<double> R = laplace.reaction(phi);
+      const std::vector<double> R = laplace.reaction({phi, {}});
       for (std::size_t k = 0; k < n; ++k) out << R[ids[k]] / m[k] << " ";
       out << "\n";
     };
     flow::LaplaceData forced;
     forced.dirichlet.assign(xy.x.size(), 0.0);
-    forced.flux = [&](const flow::BoundaryEdge& e, double, double) {
-      return body[static_cast<std::size_t>(&e - edges.data())] ? -e.nx : 0.0;
-    };
+    forced.flux = [](const flow::BoundaryEdge& e, double, double) { return e.condition.normal_derivative(1.0, e.nx); };
     write_w(laplace.solve(forced));
     constexpr std::size_t batch_size = 64;
     for (std::size_t j0 = 0; j0 < n; j0 += batch_size) {

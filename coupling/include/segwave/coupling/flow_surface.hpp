@@ -31,8 +31,7 @@
 
 #include "segwave/coupling/free_surface.hpp"
 #include "segwave/coupling/moving_grid.hpp"
-#include "segwave/flow/derived.hpp"
-#include "segwave/flow/laplace.hpp"
+#include "segwave/flow/lifting.hpp"
 
 namespace segwave::coupling {
 
@@ -42,15 +41,12 @@ std::vector<double> lumped_lengths(const grid::Coordinates& xy, const std::vecto
 
 struct FlowSurfaceOptions {
   std::vector<grid::SideRef> surface;     ///< fixed sides that form the free surface
-  /// Fixed sides with the body condition. For forces and the Kutta condition they must
-  /// form the body loop in order (each piece starting on the previous one; a lifting body
-  /// starting at the trailing edge).
-  std::vector<grid::SideRef> body;
-  /// Wake cut pieces (the M connection named by the segment on the cut's B side), from the
-  /// trailing edge (first point of the first piece) to the downstream end; empty: a
-  /// non-lifting body (no circulation).
-  std::vector<grid::SideRef> wake;
-  bool sharp_trailing_edge = true;        ///< one-sided body differences at the loop's ends
+  /// The body: fixed sides with the body condition, in loop order for forces and the
+  /// Kutta condition (each piece starting on the previous one; a lifting body starting at
+  /// the trailing edge); the wake cut pieces from the trailing edge to the downstream end
+  /// (empty: a non-lifting body, no circulation). The Kutta condition fixes the
+  /// circulation at every stage.
+  flow::LiftingBody body;
   /// U(t): the distance the wake travels within a stage (empty: U of the stage times tau).
   std::function<double(double)> speed;
   grid::GenerationOptions generation;     ///< grid regeneration at every stage
@@ -64,15 +60,13 @@ class FlowSurfaceSolver : public SurfaceSolver {
   const MovingGrid& grid() const { return *grid_; }
   /// Stations of the free surface (its points' x, increasing).
   const std::vector<double>& stations() const { return grid_->stations(); }
-  /// Potential of the last solve, per global point (A-side values on the cut).
-  const std::vector<double>& potential() const { return phi_; }
-  /// The body loop of the last solve (empty points if there is no body).
-  const flow::BodySurface& body_surface() const { return body_; }
-  bool lifting() const { return !options_.wake.empty(); }
+  /// Potential of the last solve (A-side values on the cut, the cut's jumps).
+  const flow::Potential& potential() const { return potential_; }
+  bool lifting() const { return lifting_->lifting(); }
   /// Unknowns of the Laplace system (points not on the free surface).
-  int n_unknowns() const { return laplace_->n_unknowns(); }
+  int n_unknowns() const { return lifting_->laplace().n_unknowns(); }
   /// Number of points of the wake cut (the size of FreeSurfaceState::wake_jump).
-  int n_wake_points() const { return static_cast<int>(wake_points_.size()); }
+  int n_wake_points() const { return static_cast<int>(lifting_->wake_points().size()); }
   /// Counters for the benchmark: stages solved, grid iterations, seconds per part.
   struct Timing {
     long stages = 0;
@@ -82,19 +76,12 @@ class FlowSurfaceSolver : public SurfaceSolver {
   const Timing& timing() const { return timing_; }
 
  private:
-  /// Per cut piece, the jump vector from the unified wake vector.
-  std::vector<std::vector<double>> piece_jumps(const std::vector<double>& unified) const;
-  void forces(double time, SurfaceFlow& out);
+  void forces(double time, const flow::BodySurface& body, SurfaceFlow& out);
 
   FlowSurfaceOptions options_;
   std::unique_ptr<MovingGrid> grid_;
-  std::unique_ptr<flow::LaplaceSolver> laplace_;
-  std::vector<char> is_body_edge_;
-  std::vector<int> wake_points_;                 ///< global points of the cut, trailing edge first
-  std::vector<std::vector<int>> wake_index_;     ///< per piece and cut point: index into wake_points_
-  std::vector<double> phi_;
-  std::vector<std::vector<double>> jumps_;       ///< per piece, of the last solve
-  flow::BodySurface body_;
+  std::unique_ptr<flow::LiftingProblem> lifting_;
+  flow::Potential potential_;
   struct Sample {
     double time = 0.0;
     std::vector<double> phi;  ///< body loop values

@@ -7,10 +7,9 @@
 
 namespace segwave::flow {
 
-/// phi seen from local point (s, i, j): the stored value plus the jump of every cut whose
-/// side sigma belongs to s, at depth 0 or 1 of sigma (the B side's view across the cut).
-double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
-                   const std::vector<std::vector<double>>& jumps, int s, int i, int j);
+/// phi seen from local point p: the stored value plus the jump of every cut whose side
+/// sigma belongs to p's segment, at depth 0 or 1 of sigma (the B side's view across the cut).
+double local_value(const LaplaceSolver& solver, const Potential& potential, const grid::LocalPoint& p);
 
 /// Gradient of phi at every global point from the metric terms in computational space:
 /// central differences in the host segment for interior points, one-sided second-order
@@ -19,8 +18,7 @@ double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
 struct PointField {
   std::vector<double> x, y;
 };
-PointField point_gradient(const LaplaceSolver& solver, const grid::Coordinates& xy, const std::vector<double>& phi,
-                          const std::vector<std::vector<double>>& jumps);
+PointField point_gradient(const LaplaceSolver& solver, const grid::Coordinates& xy, const Potential& potential);
 
 /// A body on a fixed side, points k = 0..N in side order. If the side closes on itself
 /// (an O-grid's self-matched East/West), the loop stops where the first point recurs, so
@@ -34,14 +32,23 @@ struct BodySurface {
   bool closed = false;
   double orientation = 1.0;          ///< +1: the loop runs counter-clockwise
 };
-/// The body along fixed sides in order (one side, or e.g. the upper and the lower half of
-/// an O-ring of two segments): each piece continues where it overlaps the previous one (its
-/// first point must be on the previous piece), and the loop stops where point 0 recurs.
-/// sharp_edge: the loop ends at a sharp trailing edge: one-sided differences at k = 0 and N
-/// (the velocity differs on both sides); otherwise a closed loop is differenced periodically.
-BodySurface body_surface(const LaplaceSolver& solver, const grid::Coordinates& xy, const std::vector<double>& phi,
-                         const std::vector<std::vector<double>>& jumps, const std::vector<grid::SideRef>& pieces,
-                         double U, bool sharp_edge);
+/// The points of a body along fixed sides in order (one side, or e.g. the upper and the
+/// lower half of an O-ring of two segments): each piece continues where it overlaps the
+/// previous one (its first point must be on the previous piece), and the loop stops where
+/// point 0 recurs. Topology only; throws segwave::Error naming the side that does not
+/// continue the loop or a loop of fewer than 4 points.
+struct BodyLoop {
+  std::vector<int> points;               ///< global indices, k = 0..N
+  std::vector<grid::LocalPoint> local;   ///< the local point each value is seen from
+  bool closed = false;
+};
+BodyLoop body_loop(const grid::Linking& linking, const std::vector<grid::SideRef>& pieces);
+
+/// The body surface of a potential along a loop. sharp_edge: the loop ends at a sharp
+/// trailing edge: one-sided differences at k = 0 and N (the velocity differs on both
+/// sides); otherwise a closed loop is differenced periodically.
+BodySurface body_surface(const LaplaceSolver& solver, const grid::Coordinates& xy, const Potential& potential,
+                         const BodyLoop& loop, double U, bool sharp_edge);
 
 /// Force coefficients from the pressure on the body polygon (trapezoidal cp on each edge):
 /// C_F = -(1 / chord) sum cp n ds, n out of the body. Stream in +x: drag = x, lift = y.

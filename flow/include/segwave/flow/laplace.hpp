@@ -12,8 +12,9 @@
 /// topology (constructor), numeric factorisation per geometry (assemble()), any number of
 /// right-hand sides per factorisation (solve()).
 ///
-/// Boundary conditions by fixed side: Neumann (outward normal derivative g, integrated
-/// along the side's edges with 2-point Gauss) or Dirichlet (values eliminated symmetrically).
+/// Boundary conditions by fixed side (flow::BoundaryConditions, the fixed sides as the
+/// linking knows them): Neumann (outward normal derivative g, integrated along the side's
+/// edges with 2-point Gauss) or Dirichlet (values eliminated symmetrically).
 /// Without any Dirichlet point the constant is fixed by phi = 0 at the pinned point 0.
 ///
 /// Wake cuts: a cut lies on an M connection (a grid::SideRef: segment s, side sigma), along the line at
@@ -29,18 +30,13 @@
 #include <memory>
 #include <vector>
 
+#include "segwave/flow/conditions.hpp"
+#include "segwave/flow/potential.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/linking.hpp"
 #include "segwave/grid/spec.hpp"
 
 namespace segwave::flow {
-
-enum class BcType { Neumann, Dirichlet };
-
-/// Boundary condition type of every side of every segment (only fixed sides are read).
-using SideConditions = std::vector<std::array<BcType, 4>>;
-/// All sides Neumann.
-SideConditions all_neumann(const grid::Linking& linking);
 
 /// A boundary edge: an edge of exactly one element, on a fixed side.
 struct BoundaryEdge {
@@ -48,7 +44,7 @@ struct BoundaryEdge {
   grid::SideRef side;   ///< the fixed side it lies on
   double nx = 0.0, ny = 0.0;            ///< unit normal out of the fluid domain (current geometry)
   double length = 0.0;
-  BcType type = BcType::Neumann;
+  SideCondition condition;              ///< of its side
 };
 
 /// Data of one right-hand side.
@@ -67,7 +63,7 @@ class LaplaceSolver {
  public:
   /// Topology: pattern, Dirichlet points, cut bookkeeping and the symbolic factorisation.
   /// Each cut is the M connection (segment s, side sigma) whose segment s is the cut's B side.
-  LaplaceSolver(const grid::Linking& linking, SideConditions conditions, std::vector<grid::SideRef> cuts = {});
+  LaplaceSolver(const grid::Linking& linking, BoundaryConditions conditions, std::vector<grid::SideRef> cuts = {});
   ~LaplaceSolver();
   LaplaceSolver(LaplaceSolver&&) noexcept;
   LaplaceSolver& operator=(LaplaceSolver&&) noexcept;
@@ -92,13 +88,13 @@ class LaplaceSolver {
   /// no source, R_i at a Dirichlet point is the variationally consistent outward flux
   /// int N_i d(phi)/dn ds (zero at interior points up to round-off). Dividing by the
   /// lumped boundary length gives d(phi)/dn; this discrete Dirichlet-to-Neumann map is
-  /// symmetric, which is what conserves the wave energy. With cuts, `jumps` (as in
-  /// LaplaceData, empty: 0) shifts the cut corners of the B-side elements as the assembly
-  /// does, so R is again zero at every free point of a solution.
-  std::vector<double> reaction(const std::vector<double>& phi,
-                               const std::vector<std::vector<double>>& jumps = {}) const;
+  /// symmetric, which is what conserves the wave energy. With cuts, the potential's jumps
+  /// shift the cut corners of the B-side elements as the assembly does, so R is again
+  /// zero at every free point of a solution.
+  std::vector<double> reaction(const Potential& potential) const;
 
   const grid::Linking& linking() const { return *linking_; }
+  const BoundaryConditions& conditions() const { return conditions_; }
   int n_unknowns() const { return n_unknowns_; }
   /// Number of nonzeros of the stored (lower) triangle of the matrix.
   long n_nonzeros() const;
@@ -119,7 +115,7 @@ class LaplaceSolver {
   void element_matrix(int e, const grid::Coordinates& xy, std::vector<double>& K) const;
 
   const grid::Linking* linking_;
-  SideConditions conditions_;
+  BoundaryConditions conditions_;
   std::vector<grid::SideRef> cuts_;
   std::vector<std::vector<int>> cut_points_;
   std::vector<int> unknown_;  ///< per global point: unknown index or -1 (Dirichlet)

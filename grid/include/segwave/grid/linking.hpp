@@ -85,6 +85,9 @@ class Linking {
   std::vector<int> side_points(SideRef side, int depth = 0) const;
   std::vector<int> side_points(int s, Side side, int depth = 0) const { return side_points(SideRef{s, side}, depth); }
 
+  /// True if the side is a fixed (F) side of the spec the linking was built from.
+  bool is_fixed(SideRef side) const { return fixed_[side.segment][side_index(side.side)]; }
+
   PointKind kind(int g) const { return kind_[g]; }
   /// Host (segment, i, j) of an interior point.
   LocalPoint host(int g) const { return host_[g]; }
@@ -108,6 +111,7 @@ class Linking {
 
  private:
   std::vector<int> il_, jl_, offset_;
+  std::vector<std::array<bool, 4>> fixed_;  ///< per segment, by side_index()
   std::vector<int> local_to_global_;
   std::vector<PointKind> kind_;
   std::vector<LocalPoint> host_;

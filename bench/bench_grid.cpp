@@ -105,7 +105,7 @@ void warm_restart(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(run, fast, SolverKind::Fast)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run, fast, SolverKind::PicardLu)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run, sor, SolverKind::Sor)->Arg(150)->Arg(190)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(warm_restart)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

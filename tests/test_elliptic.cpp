@@ -65,7 +65,7 @@ class RectangleSplit : public ::testing::TestWithParam<SplitCase> {};
 TEST_P(RectangleSplit, GivesTheUniformGridInEveryOrientation) {
   const auto P = test::partition(17, 11, sheared, GetParam().boxes, 2);
   const Linking L = Linking::build(P.spec);
-  for (SolverKind solver : {SolverKind::Fast, SolverKind::Sor}) {
+  for (SolverKind solver : {SolverKind::PicardLu, SolverKind::Sor}) {
     Coordinates xy = initial_coordinates(P.spec, L);
     perturb_free_points(L, xy, 0.02);
     EllipticGenerator gen(L);

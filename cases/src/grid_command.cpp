@@ -87,7 +87,7 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
   GenerationOptions go;
   SEGWAVE_REQUIRE(opt.solver == "fast" || opt.solver == "sor",
                   "--solver " << opt.solver << ": use 'fast' or 'sor'");
-  go.solver = opt.solver == "sor" ? SolverKind::Sor : SolverKind::Fast;
+  go.solver = opt.solver == "sor" ? SolverKind::Sor : SolverKind::PicardLu;
   go.tolerance = opt.tolerance;
   go.max_iterations = opt.max_iterations;
   go.sor = spec.sor;

@@ -298,11 +298,9 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
   // Symbolic analysis (fill-reducing ordering) once per topology.
   std::fill(static_cast<double*>(chol_->A->x), static_cast<double*>(chol_->A->x) + nnz, 0.0);
   for (int c = 0; c < n_unknowns_; ++c) static_cast<double*>(chol_->A->x)[Ap[c]] = 1.0;  // diagonal first in column
-  // Simplicial factorisation below 5e4 unknowns, supernodal above. Measured: free-surface
-  // tank grids (bench_free_surface), assembly + factorisation per stage 9.5 -> 2.9 ms at
-  // 5e3 points, 49 -> 21 ms at 2e4; O-grids (bench_flow) factorisation 20-28 -> 10 ms at
-  // 1e4, 87-127 -> 105 ms at 4e4, but 230-350 -> 649 ms at 1e5: the supernodal path pays
-  // for its small dense blocks and OpenMP synchronisation only on small grids.
+  // Simplicial factorisation below 5e4 unknowns, supernodal above: the supernodal path
+  // pays for its small dense blocks and OpenMP synchronisation only on small grids
+  // (docs/benchmarks.md, the free-surface step).
   if (n_unknowns_ < 50000) chol_->common.supernodal = CHOLMOD_SIMPLICIAL;
   chol_->L = cholmod_analyze(chol_->A, &chol_->common);
   SEGWAVE_REQUIRE(chol_->L && chol_->common.status == CHOLMOD_OK, "flow: CHOLMOD symbolic analysis failed");

@@ -118,12 +118,14 @@ ControlSet control_functions(const GridSpec& spec, const Linking& linking, const
   return c;
 }
 
+// UMFPACK LU of the linearised system: symbolic analysis once per pattern, numeric
+// factorisations on demand, solves with the transposed CSR (= CSC of the transpose).
 struct EllipticGenerator::Factor {
   void* symbolic = nullptr;
   void* numeric = nullptr;
   double control[UMFPACK_CONTROL];
   double info[UMFPACK_INFO];
-  std::vector<double> values;
+  std::vector<double> values;  ///< the matrix values of the current numeric factorisation
   Factor() {
     umfpack_di_defaults(control);
     control[UMFPACK_IRSTEP] = 0;  // the outer iteration corrects; refinement would cost a solve
@@ -131,6 +133,26 @@ struct EllipticGenerator::Factor {
   ~Factor() {
     if (numeric) umfpack_di_free_numeric(&numeric);
     if (symbolic) umfpack_di_free_symbolic(&symbolic);
+  }
+  void analyse(int n, const std::vector<int>& row_ptr, const std::vector<int>& col, const std::vector<double>& a) {
+    if (symbolic) return;
+    const int status = umfpack_di_symbolic(n, n, row_ptr.data(), col.data(), a.data(), &symbolic, control, info);
+    SEGWAVE_REQUIRE(status == UMFPACK_OK, "UMFPACK symbolic analysis failed (status " << status << ")");
+  }
+  void factorise(const std::vector<int>& row_ptr, const std::vector<int>& col, const std::vector<double>& a) {
+    if (numeric) umfpack_di_free_numeric(&numeric);
+    const int status = umfpack_di_numeric(row_ptr.data(), col.data(), a.data(), symbolic, &numeric, control, info);
+    if (status != UMFPACK_OK) {
+      if (numeric) umfpack_di_free_numeric(&numeric);
+      throw NumericalError("grid generation: the linearised system is singular (UMFPACK status " +
+                           std::to_string(status) + "); the grid is degenerate (coincident points?)");
+    }
+    values = a;
+  }
+  void solve(const std::vector<int>& row_ptr, const std::vector<int>& col, const std::vector<double>& b,
+             std::vector<double>& x) {
+    umfpack_di_solve(UMFPACK_At, row_ptr.data(), col.data(), values.data(), x.data(), b.data(), numeric, control,
+                     info);
   }
 };
 
@@ -189,7 +211,7 @@ GenerationResult EllipticGenerator::generate(const ControlSet& control, Coordina
                   "control set has " << control.size() << " segments, the linking has " << linking_->n_segments());
   const double t0 = now_seconds();
   GenerationResult r = options.solver == SolverKind::Sor ? generate_sor(control, xy, options)
-                                                         : generate_fast(control, xy, options);
+                                                         : generate_picard_lu(control, xy, options);
   r.seconds = now_seconds() - t0;
   return r;
 }
@@ -244,9 +266,111 @@ GenerationResult EllipticGenerator::generate_sor(const ControlSet& control, Coor
   return res;
 }
 
-GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coordinates& xy,
-                                                  const GenerationOptions& o) {
+void EllipticGenerator::assemble_linearised(const ControlSet& control, const Coordinates& xy,
+                                            std::vector<double>& values, std::vector<double>& rx,
+                                            std::vector<double>& ry) const {
   const Linking& L = *linking_;
+  const int n = static_cast<int>(free_.size());
+  std::fill(values.begin(), values.end(), 0.0);
+  double X[9], Y[9], c[9];
+  for (int u = 0; u < n; ++u) {
+    const int g = free_[u];
+    if (L.kind(g) == PointKind::Interior) {
+      interior_equation(L, control, xy, g, X, Y, c);
+      // Rows normalised to a unit diagonal, so that a factorisation kept from an earlier
+      // iterate (chord steps) still scales the correction right where alpha, gamma changed.
+      const double inv = 1.0 / c[kP];
+      for (double& ck : c) ck *= inv;
+      double sx = 0, sy = 0;
+      const int* pos = &pos_[static_cast<std::size_t>(u) * 9];
+      for (int k = 0; k < 9; ++k) {
+        sx += c[k] * X[k];
+        sy += c[k] * Y[k];
+        if (pos[k] >= 0) values[pos[k]] += c[k];
+      }
+      rx[u] = -sx;
+      ry[u] = -sy;
+    } else {
+      const auto nb = L.irregular_neighbours(g);
+      const double w = 1.0 / static_cast<double>(nb.size());
+      double sx = xy.x[g], sy = xy.y[g];
+      values[diag_pos_[u]] += 1.0;
+      for (std::size_t m = 0; m < nb.size(); ++m) {
+        sx -= w * xy.x[nb[m]];
+        sy -= w * xy.y[nb[m]];
+      }
+      rx[u] = -sx;
+      ry[u] = -sy;
+    }
+  }
+  // Irregular rows' off-diagonal values (their positions were stored in row order).
+  std::size_t m = 0;
+  for (int u = 0; u < n; ++u) {
+    const int g = free_[u];
+    if (L.kind(g) != PointKind::Irregular) continue;
+    const auto nb = L.irregular_neighbours(g);
+    const double w = 1.0 / static_cast<double>(nb.size());
+    for (std::size_t k = 0; k < nb.size(); ++k, ++m)
+      if (nb_pos_[m] >= 0) values[nb_pos_[m]] -= w;
+  }
+}
+
+namespace {
+
+// Chord iteration: a factorisation (also one kept from an earlier call: warm start) is
+// kept while it contracts the change by at least `ratio` per step; renewed when it stalls.
+bool chord_stalled(const std::vector<IterationRecord>& history, double ratio) {
+  const std::size_t nh = history.size();
+  return nh >= 2 && history[nh - 1].max_change > ratio * history[nh - 2].max_change;
+}
+
+// Anderson acceleration (type II, least squares over the last `depth` differences) of a
+// fixed-point map x -> x + f(x), here the chord/Picard step on the stacked (x, y) of the
+// free points. The map changes with a new factorisation: reset() restarts the history.
+class AndersonMixing {
+ public:
+  explicit AndersonMixing(int depth) : depth_(depth) {}
+  void reset() {
+    dx_.clear();
+    df_.clear();
+    has_previous_ = false;
+  }
+  /// The accelerated step from iterate x with the plain step f.
+  Eigen::VectorXd step(const Eigen::VectorXd& x, const Eigen::VectorXd& f) {
+    if (has_previous_) {
+      dx_.push_back(x - x_prev_);
+      df_.push_back(f - f_prev_);
+      if (static_cast<int>(dx_.size()) > depth_) {
+        dx_.pop_front();
+        df_.pop_front();
+      }
+    }
+    x_prev_ = x;
+    f_prev_ = f;
+    has_previous_ = true;
+    if (df_.empty()) return f;
+    const Eigen::Index rows = f.size(), m = static_cast<Eigen::Index>(df_.size());
+    Eigen::MatrixXd DF(rows, m), DX(rows, m);
+    for (Eigen::Index col = 0; col < m; ++col) {
+      DF.col(col) = df_[static_cast<std::size_t>(col)];
+      DX.col(col) = dx_[static_cast<std::size_t>(col)];
+    }
+    const Eigen::VectorXd gamma = DF.colPivHouseholderQr().solve(f);
+    if (!gamma.allFinite()) return f;
+    return f - (DX + DF) * gamma;
+  }
+
+ private:
+  int depth_;
+  std::deque<Eigen::VectorXd> dx_, df_;
+  Eigen::VectorXd x_prev_, f_prev_;
+  bool has_previous_ = false;
+};
+
+}  // namespace
+
+GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control, Coordinates& xy,
+                                                  const GenerationOptions& o) {
   const int n = static_cast<int>(free_.size());
   GenerationResult res;
   if (n == 0) {
@@ -257,89 +381,18 @@ GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coo
   Factor& F = *factor_;
   std::vector<double> values(col_.size()), rx(static_cast<std::size_t>(n)), ry(rx.size()), dx(rx.size()),
       dy(rx.size());
-  double X[9], Y[9], c[9];
-  struct {
-    std::deque<Eigen::VectorXd> dx, df;
-    Eigen::VectorXd x_prev, f_prev;
-    bool has_previous = false;
-    void clear() {
-      dx.clear();
-      df.clear();
-      has_previous = false;
-    }
-  } anderson;
+  AndersonMixing anderson(o.anderson_depth);
   for (int it = 1; it <= o.max_iterations; ++it) {
-    std::fill(values.begin(), values.end(), 0.0);
-    for (int u = 0; u < n; ++u) {
-      const int g = free_[u];
-      if (L.kind(g) == PointKind::Interior) {
-        interior_equation(L, control, xy, g, X, Y, c);
-        // Rows normalised to a unit diagonal, so that a factorisation kept from an earlier
-        // iterate (chord steps) still scales the correction right where alpha, gamma changed.
-        const double inv = 1.0 / c[kP];
-        for (double& ck : c) ck *= inv;
-        double sx = 0, sy = 0;
-        const int* pos = &pos_[static_cast<std::size_t>(u) * 9];
-        for (int k = 0; k < 9; ++k) {
-          sx += c[k] * X[k];
-          sy += c[k] * Y[k];
-          if (pos[k] >= 0) values[pos[k]] += c[k];
-        }
-        rx[u] = -sx;
-        ry[u] = -sy;
-      } else {
-        const auto nb = L.irregular_neighbours(g);
-        const double w = 1.0 / static_cast<double>(nb.size());
-        double sx = xy.x[g], sy = xy.y[g];
-        values[diag_pos_[u]] += 1.0;
-        for (std::size_t m = 0; m < nb.size(); ++m) {
-          sx -= w * xy.x[nb[m]];
-          sy -= w * xy.y[nb[m]];
-        }
-        rx[u] = -sx;
-        ry[u] = -sy;
-      }
-    }
-    // Irregular rows' off-diagonal values (their positions were stored in row order).
-    {
-      std::size_t m = 0;
-      for (int u = 0; u < n; ++u) {
-        const int g = free_[u];
-        if (L.kind(g) != PointKind::Irregular) continue;
-        const auto nb = L.irregular_neighbours(g);
-        const double w = 1.0 / static_cast<double>(nb.size());
-        for (std::size_t k = 0; k < nb.size(); ++k, ++m)
-          if (nb_pos_[m] >= 0) values[nb_pos_[m]] -= w;
-      }
-    }
-    // Chord iteration: keep the factorisation (also from an earlier call: warm start)
-    // while it contracts the change fast enough; refactor when it stalls.
-    const std::size_t nh = res.history.size();
-    const bool refactor =
-        F.numeric == nullptr || (nh >= 2 && res.history[nh - 1].max_change > o.refactor_ratio * res.history[nh - 2].max_change);
+    assemble_linearised(control, xy, values, rx, ry);
     IterationRecord rec{it, 0.0, 0.0, false};
-    if (F.symbolic == nullptr) {
-      const int status = umfpack_di_symbolic(n, n, row_ptr_.data(), col_.data(), values.data(), &F.symbolic,
-                                             F.control, F.info);
-      SEGWAVE_REQUIRE(status == UMFPACK_OK, "UMFPACK symbolic analysis failed (status " << status << ")");
-    }
-    if (refactor || F.numeric == nullptr) {
-      if (F.numeric) umfpack_di_free_numeric(&F.numeric);
-      const int status =
-          umfpack_di_numeric(row_ptr_.data(), col_.data(), values.data(), F.symbolic, &F.numeric, F.control, F.info);
-      if (status != UMFPACK_OK) {
-        if (F.numeric) umfpack_di_free_numeric(&F.numeric);
-        throw NumericalError("grid generation: the linearised system is singular (UMFPACK status " +
-                             std::to_string(status) + "); the grid is degenerate (coincident points?)");
-      }
-      F.values = values;
+    F.analyse(n, row_ptr_, col_, values);
+    if (F.numeric == nullptr || chord_stalled(res.history, o.refactor_ratio)) {
+      F.factorise(row_ptr_, col_, values);
       rec.refactorised = true;
       ++res.n_factorisations;
     }
-    umfpack_di_solve(UMFPACK_At, row_ptr_.data(), col_.data(), F.values.data(), dx.data(), rx.data(), F.numeric,
-                     F.control, F.info);
-    umfpack_di_solve(UMFPACK_At, row_ptr_.data(), col_.data(), F.values.data(), dy.data(), ry.data(), F.numeric,
-                     F.control, F.info);
+    F.solve(row_ptr_, col_, rx, dx);
+    F.solve(row_ptr_, col_, ry, dy);
     for (int u = 0; u < n; ++u) {
       if (!std::isfinite(dx[u]) || !std::isfinite(dy[u]))
         throw NumericalError("grid generation diverged at iteration " + std::to_string(it) + " (non-finite update)");
@@ -351,8 +404,6 @@ GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coo
       if (std::abs(xy.y[g]) > o.sor.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dy[u] / xy.y[g]));
     }
     if (o.anderson_depth > 0) {
-      // Anderson acceleration of the chord/Picard fixed-point map x -> x + step; the map
-      // changes with a new factorisation, so the history restarts there.
       Eigen::VectorXd xv(2 * n), fv(2 * n);
       for (int u = 0; u < n; ++u) {
         xv[u] = xy.x[free_[u]];
@@ -360,29 +411,8 @@ GenerationResult EllipticGenerator::generate_fast(const ControlSet& control, Coo
         fv[u] = dx[u];
         fv[n + u] = dy[u];
       }
-      if (rec.refactorised) anderson.clear();
-      if (anderson.has_previous) {
-        anderson.dx.push_back(xv - anderson.x_prev);
-        anderson.df.push_back(fv - anderson.f_prev);
-        if (static_cast<int>(anderson.dx.size()) > o.anderson_depth) {
-          anderson.dx.pop_front();
-          anderson.df.pop_front();
-        }
-      }
-      anderson.x_prev = xv;
-      anderson.f_prev = fv;
-      anderson.has_previous = true;
-      Eigen::VectorXd step = fv;
-      if (!anderson.df.empty()) {
-        const Eigen::Index m = static_cast<Eigen::Index>(anderson.df.size());
-        Eigen::MatrixXd DF(2 * n, m), DX(2 * n, m);
-        for (Eigen::Index col = 0; col < m; ++col) {
-          DF.col(col) = anderson.df[static_cast<std::size_t>(col)];
-          DX.col(col) = anderson.dx[static_cast<std::size_t>(col)];
-        }
-        const Eigen::VectorXd gamma = DF.colPivHouseholderQr().solve(fv);
-        if (gamma.allFinite()) step = fv - (DX + DF) * gamma;
-      }
+      if (rec.refactorised) anderson.reset();
+      const Eigen::VectorXd step = anderson.step(xv, fv);
       for (int u = 0; u < n; ++u) {
         xy.x[free_[u]] += step[u];
         xy.y[free_[u]] += step[n + u];

@@ -40,29 +40,34 @@ ControlSet control_functions(const GridSpec& spec, const Linking& linking, const
 /// phi = psi = 0 everywhere (Laplace generation).
 ControlSet laplace_control(const Linking& linking);
 
-enum class SolverKind { Sor, Fast };
+/// The two solvers of the same discrete equations:
+///  - Sor: INMESH point SOR (relaxation factor RF, card (1));
+///  - PicardLu: lagged-coefficient (Picard) linearisation, its system factorised by
+///    UMFPACK (LU) and the factorisation kept while it contracts the change (chord
+///    iteration, also across calls), accelerated by Anderson mixing.
+enum class SolverKind { Sor, PicardLu };
 
 /// One line of the convergence record.
 struct IterationRecord {
   int iteration = 0;
   double max_change = 0.0;           ///< max over free points of |change of (x, y)| (length)
   double max_relative_change = 0.0;  ///< INMESH test: max |dx/x|, |dy/y| over |x|, |y| > E1
-  bool refactorised = false;         ///< fast solver: a new numeric factorisation was made
+  bool refactorised = false;         ///< PicardLu: a new numeric factorisation was made
 };
 
 struct GenerationOptions {
-  SolverKind solver = SolverKind::Fast;
-  /// Fast solver, and SOR when sor_absolute_test: converged when max_change < tolerance.
+  SolverKind solver = SolverKind::PicardLu;
+  /// PicardLu, and SOR when sor_absolute_test: converged when max_change < tolerance.
   double tolerance = 1e-9;
-  int max_iterations = 200;  ///< fast solver (SOR uses sor.max_iterations)
+  int max_iterations = 200;  ///< PicardLu (SOR uses sor.max_iterations)
   /// SOR: E1, E2, MAX, RF. Converged when max_relative_change < E2 (INMESH test), or
   /// max_change < tolerance when sor_absolute_test.
   SorParameters sor;
   bool sor_absolute_test = false;
-  /// Fast solver: a new numeric factorisation is made when the last step contracted the
+  /// PicardLu: a new numeric factorisation is made when the last step contracted the
   /// change by less than this factor (else the previous one is reused, chord iteration).
   double refactor_ratio = 0.7;
-  /// Fast solver: depth of the Anderson acceleration of the fixed-point iteration (0: off).
+  /// PicardLu: depth of the Anderson acceleration of the fixed-point iteration (0: off).
   int anderson_depth = 4;
   std::ostream* log = nullptr;  ///< convergence record, one line per logged iteration
   int log_every = 1;            ///< log iterations 1..10 and every log_every-th after
@@ -77,7 +82,7 @@ struct GenerationResult {
 };
 
 /// Reusable generator for one topology: the sparsity pattern and the symbolic
-/// factorisation are built once (first fast solve) and reused by every later call,
+/// factorisation are built once (first PicardLu solve) and reused by every later call,
 /// e.g. every stage of every time step. Holds a reference to the Linking, which must
 /// outlive it. Not copyable; movable.
 class EllipticGenerator {
@@ -100,7 +105,11 @@ class EllipticGenerator {
  private:
   struct Factor;
   GenerationResult generate_sor(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
-  GenerationResult generate_fast(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  GenerationResult generate_picard_lu(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  /// The lagged-coefficient system at xy: CSR values (rows scaled to a unit diagonal) and
+  /// the right-hand sides -F(x), -F(y) per unknown.
+  void assemble_linearised(const ControlSet& control, const Coordinates& xy, std::vector<double>& values,
+                           std::vector<double>& rx, std::vector<double>& ry) const;
   void build_pattern();
 
   const Linking* linking_;

@@ -1,9 +1,9 @@
 #include "segwave/grid/plot3d.hpp"
 
 #include <fstream>
-#include <iomanip>
 
 #include "segwave/core/error.hpp"
+#include "segwave/grid/number_text.hpp"
 
 namespace segwave::grid {
 
@@ -20,15 +20,28 @@ std::vector<Plot3dBlock> grid_blocks(const Linking& linking, const Coordinates& 
 void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlock>& blocks) {
   std::ofstream out(file);
   SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
-  out << blocks.size() << '\n';
-  for (const auto& b : blocks) out << b.ni << ' ' << b.nj << '\n';
-  out << std::setprecision(17);
+  std::string text;
+  std::size_t values = 0;
+  for (const auto& b : blocks) values += b.x.size() + b.y.size();
+  text.reserve(24 * values + 16 * blocks.size() + 16);
+  append_number(text, static_cast<long>(blocks.size()));
+  text += '\n';
+  for (const auto& b : blocks) {
+    append_number(text, static_cast<long>(b.ni));
+    text += ' ';
+    append_number(text, static_cast<long>(b.nj));
+    text += '\n';
+  }
   for (const auto& b : blocks) {
     int col = 0;
     for (const auto* v : {&b.x, &b.y})
-      for (double d : *v) out << d << (++col % 4 == 0 ? '\n' : ' ');
-    if (col % 4 != 0) out << '\n';
+      for (double d : *v) {
+        append_number(text, d);
+        text += ++col % 4 == 0 ? '\n' : ' ';
+      }
+    if (col % 4 != 0) text += '\n';
   }
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
   SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
 }
 

@@ -1,10 +1,10 @@
 #include "segwave/grid/restart.hpp"
 
 #include <fstream>
-#include <iomanip>
 #include <sstream>
 
 #include "segwave/core/error.hpp"
+#include "segwave/grid/number_text.hpp"
 
 namespace segwave::grid {
 
@@ -12,13 +12,24 @@ void write_restart(const std::filesystem::path& file, const GridSpec& spec, cons
                    const Coordinates& xy) {
   std::ofstream out(file);
   SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
-  out << "segwave-restart 1\n" << format_deck(spec) << "mesh\n";
+  std::string text = "segwave-restart 1\n" + format_deck(spec) + "mesh\n";
   const auto blocks = grid_blocks(linking, xy);
-  out << std::setprecision(17);
+  std::size_t points = 0;
+  for (const auto& b : blocks) points += b.x.size();
+  text.reserve(text.size() + 48 * points + 16 * blocks.size());
   for (const auto& b : blocks) {
-    out << b.ni << ' ' << b.nj << '\n';
-    for (std::size_t k = 0; k < b.x.size(); ++k) out << b.x[k] << ' ' << b.y[k] << '\n';
+    append_number(text, static_cast<long>(b.ni));
+    text += ' ';
+    append_number(text, static_cast<long>(b.nj));
+    text += '\n';
+    for (std::size_t k = 0; k < b.x.size(); ++k) {
+      append_number(text, b.x[k]);
+      text += ' ';
+      append_number(text, b.y[k]);
+      text += '\n';
+    }
   }
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
   SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
 }
 

@@ -1,5 +1,6 @@
 # segwave::core -- what every library shares: the error types and the checks that throw
-# them (header only).
-add_library(segwave_core INTERFACE)
+# them, and atomic file output.
+add_library(segwave_core src/atomic_file.cpp)
 add_library(segwave::core ALIAS segwave_core)
-target_include_directories(segwave_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(segwave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(segwave_core PRIVATE segwave_options)

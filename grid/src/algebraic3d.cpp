@@ -1,9 +1,9 @@
 #include "segwave/grid/algebraic3d.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::grid {
@@ -72,8 +72,8 @@ StructuredPoints3D rotate_about_axis(const StructuredPoints& plane, int n_phi, d
 }
 
 void write_plot3d_3d(const std::filesystem::path& file, std::span<const StructuredPoints3D> blocks) {
-  std::ofstream out(file);
-  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
+  AtomicFile f(file);
+  std::ostream& out = f.stream();
   out << std::setprecision(15) << blocks.size() << '\n';
   for (const auto& b : blocks) {
     const std::size_t n = static_cast<std::size_t>(b.ni) * static_cast<std::size_t>(b.nj) * static_cast<std::size_t>(b.nk);
@@ -87,7 +87,7 @@ void write_plot3d_3d(const std::filesystem::path& file, std::span<const Structur
       for (double v : *coord) out << v << (++col % 4 == 0 ? '\n' : ' ');
       if (col % 4 != 0) out << '\n';
     }
-  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+  f.commit();
 }
 
 }  // namespace segwave::grid

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iomanip>
 
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::grid {
@@ -18,8 +19,8 @@ std::vector<Plot3dBlock> grid_blocks(const Linking& linking, const Coordinates& 
 }
 
 void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlock>& blocks) {
-  std::ofstream out(file);
-  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
+  AtomicFile f(file);
+  std::ostream& out = f.stream();
   out << blocks.size() << '\n';
   for (const auto& b : blocks) out << b.ni << ' ' << b.nj << '\n';
   out << std::setprecision(17);
@@ -29,7 +30,7 @@ void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlo
       for (double d : *v) out << d << (++col % 4 == 0 ? '\n' : ' ');
     if (col % 4 != 0) out << '\n';
   }
-  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+  f.commit();
 }
 
 std::vector<Plot3dBlock> read_plot3d(const std::filesystem::path& file) {

@@ -4,14 +4,16 @@
 #include <iomanip>
 #include <sstream>
 
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::grid {
 
 void write_restart(const std::filesystem::path& file, const GridSpec& spec, const Linking& linking,
                    const Coordinates& xy) {
-  std::ofstream out(file);
-  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
+  // A later run starts from this file: durable, and either complete or the previous one.
+  AtomicFile f(file, Durability::Durable);
+  std::ostream& out = f.stream();
   out << "segwave-restart 1\n" << format_deck(spec) << "mesh\n";
   const auto blocks = grid_blocks(linking, xy);
   out << std::setprecision(17);
@@ -19,7 +21,7 @@ void write_restart(const std::filesystem::path& file, const GridSpec& spec, cons
     out << b.ni << ' ' << b.nj << '\n';
     for (std::size_t k = 0; k < b.x.size(); ++k) out << b.x[k] << ' ' << b.y[k] << '\n';
   }
-  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+  f.commit();
 }
 
 RestartState read_restart(const std::filesystem::path& file) {

@@ -1,9 +1,8 @@
 // Atomic file output: a file is its previous content or its complete new content; a failed
 // write (full disk, read-only directory, target a directory) is an error naming the file and
 // the reason, and leaves neither a truncated file nor a temporary behind.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sched.h>
 #include <signal.h>
 #include <sys/mount.h>
@@ -21,12 +20,12 @@
 #include <string>
 #include <vector>
 
+#include "grid_fixtures.hpp"
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/linking.hpp"
 #include "segwave/grid/restart.hpp"
-#include "grid_fixtures.hpp"
 
 using namespace segwave;
 namespace fs = std::filesystem;
@@ -91,8 +90,7 @@ void check_failed_write(Report& r, const fs::path& dir, const std::string& reaso
 // Runs body in a child process. With `mount_options`, the child has a private mount
 // namespace (root, or an unprivileged user namespace) with a tmpfs mounted on dir; if that
 // cannot be set up the child reports "no tmpfs: ..." and the caller chooses a fallback.
-std::string in_child(const fs::path& dir, const std::string& mount_options,
-                     const std::function<void(Report&)>& body) {
+std::string in_child(const fs::path& dir, const std::string& mount_options, const std::function<void(Report&)>& body) {
   int fds[2];
   if (::pipe(fds) != 0) return "pipe failed";
   const pid_t pid = ::fork();
@@ -137,7 +135,8 @@ std::string in_child(const fs::path& dir, const std::string& mount_options,
 }
 
 void write_megabyte(const fs::path& file, Durability d) {
-  write_file_atomically(file, [](std::ostream& out) { out << std::string(1 << 20, 'x'); }, d);
+  write_file_atomically(
+      file, [](std::ostream& out) { out << std::string(1 << 20, 'x'); }, d);
 }
 
 }  // namespace
@@ -149,7 +148,8 @@ TEST(AtomicFile, WritesThenReplacesLeavingOnlyTheTarget) {
   EXPECT_EQ(slurp(file), "first\n");
   // Larger than the stream's buffer, durable.
   const std::string big(200000, 'b');
-  write_file_atomically(file, [&](std::ostream& out) { out << big; }, Durability::Durable);
+  write_file_atomically(
+      file, [&](std::ostream& out) { out << big; }, Durability::Durable);
   EXPECT_EQ(slurp(file), big);
   EXPECT_EQ(listing(dir), std::vector<std::string>{"a.txt"});
 }
@@ -218,7 +218,10 @@ TEST(AtomicFile, AFullDiskIsAnErrorAndThePreviousFileSurvives) {
         check_failed_write(r, dir, reason, [d](const fs::path& file) { write_megabyte(file, d); });
       // The same through a grid writer: restart.sgw keeps the last good restart file.
       auto write = [&](int n) {
-        const auto spec = segwave::test::partition(n, n, [](int i, int j) { return grid::Point{0.1 * i, 0.1 * j}; },
+        const auto spec = segwave::test::partition(n, n,
+                                                   [](int i, int j) {
+                                                     return grid::Point{0.1 * i, 0.1 * j};
+                                                   },
                                                    {{0, n - 1, 0, n - 1, 0}})
                               .spec;
         const auto linking = grid::Linking::build(spec);

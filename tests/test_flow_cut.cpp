@@ -9,7 +9,7 @@
 
 #include "segwave/flow/derived.hpp"
 #include "segwave/flow/laplace.hpp"
-#include "segwave/flow/ogrid.hpp"
+#include "segwave/grid/o_grid.hpp"
 #include "segwave/flow/steady.hpp"
 #include "segwave/grid/coordinates.hpp"
 
@@ -44,7 +44,7 @@ void vgrad(double x, double y, double th, double& px, double& py) {
 double varying_jump_error(int n) {
   std::vector<Point> body;
   for (int k = 0; k < n; ++k) body.push_back({std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)});
-  const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1);
+  const grid::GeneratedGrid og = grid::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1).grid;
   const grid::Linking& L = og.linking;
   auto sides = flow::all_neumann(L);
   sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
@@ -312,7 +312,7 @@ TEST(FlowCut, ReactionWithJumpsIsTheConsistentFlux) {
   const int n = 64;
   std::vector<Point> body;
   for (int k = 0; k < n; ++k) body.push_back({std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)});
-  const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1);
+  const grid::GeneratedGrid og = grid::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1).grid;
   const grid::Linking& L = og.linking;
   auto sides = flow::all_neumann(L);
   sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;

@@ -8,7 +8,8 @@
 #include <numbers>
 #include <string>
 
-#include "segwave/flow/ogrid.hpp"
+#include "segwave/grid/o_grid.hpp"
+#include "segwave/grid/section.hpp"
 #include "segwave/flow/steady.hpp"
 #include "segwave/grid/curve.hpp"
 
@@ -45,10 +46,10 @@ FoilResult foil(const grid::ConformalSection& sec, double alpha_deg, int n, doub
     std::reverse(body.begin() + 1, body.end());
     std::reverse(zeta.begin() + 1, zeta.end());
   }
-  const double chord = flow::conformal_chord(sec);
+  const double chord = grid::conformal_chord(sec);
   const cplx mid = rot * 0.5 * (sec.map(cplx(sec.c, 0.0)) + sec.map(sec.circle_point(0.5)));
-  const flow::OGrid og = flow::make_o_grid(body, {mid.real(), mid.imag()}, far_chords * chord,
-                                           static_cast<int>(std::lround(0.8 * n)) + 1);
+  const grid::GeneratedGrid og = grid::make_o_grid(body, {mid.real(), mid.imag()}, far_chords * chord,
+                                                   static_cast<int>(std::lround(0.8 * n)) + 1).grid;
   flow::SteadyCase sc;
   sc.U = 1.0;
   sc.sides.resize(1);
@@ -137,7 +138,7 @@ TEST(FlowCylinderSteady, ImposedCirculationWithVortexFarField) {
   const double a = 0.5, gamma = -0.5 * pi;
   std::vector<Point> body;
   for (int k = 0; k < n; ++k) body.push_back({a * std::cos(2 * pi * k / n), a * std::sin(2 * pi * k / n)});
-  const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 50.0, 105);
+  const grid::GeneratedGrid og = grid::make_o_grid(body, {0, 0}, 50.0, 105).grid;
   flow::SteadyCase sc;
   sc.sides.resize(1);
   sc.sides[0][grid::side_index(Side::South)].kind = flow::SideBc::Kind::Body;
@@ -238,7 +239,7 @@ TEST(FlowFoilTopology, TwoSegmentRingGivesTheOneSegmentSolution) {
   // different segments. The discrete problem is the same, so the answers agree to
   // round-off, and both match the exact lift.
   const auto sec = grid::joukowski(0.1, 0.1);
-  const double chord = flow::conformal_chord(sec), alpha = 5.0;
+  const double chord = grid::conformal_chord(sec), alpha = 5.0;
   const SectionGrid g1 = conformal_o_grid(sec, alpha, 128, 100, false), g2 = conformal_o_grid(sec, alpha, 128, 100, true);
   const flow::SteadyResult r1 = section_flow(g1, false, chord), r2 = section_flow(g2, true, chord);
   const double exact = 8 * pi * sec.radius() / chord * std::sin(alpha * pi / 180 - sec.trailing_edge_theta());

@@ -16,7 +16,7 @@
 #include "commands.hpp"
 #include "grid_fixtures.hpp"
 #include "segwave/grid/deck.hpp"
-#include "segwave/flow/ogrid.hpp"
+#include "segwave/grid/section.hpp"
 #include "segwave/grid/curve.hpp"
 
 namespace {
@@ -335,7 +335,7 @@ TEST(FlowRun, LiftingBodyOverTwoSegmentsFromADeck) {
     std::ofstream(dir / (stem + ".inp")) << grid::format_deck(spec);
     std::ostringstream cs;
     cs << "[grid]\nfile = \"" << stem << ".inp\"\n[body]\nsegment = 1\nside = \"south\"\nchord = "
-       << flow::conformal_chord(sec) << "\n";
+       << grid::conformal_chord(sec) << "\n";
     if (ns == 2) cs << "continue = [[2, \"south\"]]\n";
     for (int s = 1; s <= ns; ++s)
       cs << "[[boundary]]\nsegment = " << s << "\nside = \"south\"\ncondition = \"body\"\n[[boundary]]\nsegment = " << s

@@ -17,11 +17,12 @@
 #include <toml++/toml.h>
 
 #include "grid_input.hpp"
-#include "segwave/flow/ogrid.hpp"
 #include "segwave/flow/steady.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/curve.hpp"
 #include "segwave/grid/elliptic.hpp"
+#include "segwave/grid/o_grid.hpp"
+#include "segwave/grid/section.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/postprocess/vtk_fields.hpp"
 
@@ -335,7 +336,8 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   const FlowCase c = read_case(opt.input);
   const auto t0 = clock::now();
   const bool general = !c.grid_file.empty();
-  flow::OGrid og;  // the grid (an O-grid, or any segmented grid in general mode)
+  grid::GeneratedGrid og;  // the grid (an O-grid, or any segmented grid in general mode)
+  int generated_rings = 0;
   double chord = c.chord;
   Point centre = c.vortex_centre;
   if (general) {
@@ -365,7 +367,7 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
       centre = {0.0, 0.0};
     } else {
       const grid::ConformalSection sec{{-c.eps, c.delta}, 1.0, c.section == "joukowski" ? 0.0 : c.tau_deg * pi / 180.0};
-      const double native = flow::conformal_chord(sec), scale = c.chord / native;
+      const double native = grid::conformal_chord(sec), scale = c.chord / native;
       const std::complex<double> rot = std::polar(scale, -alpha);
       for (int k = 0; k < c.points; ++k) {
         const std::complex<double> z = rot * sec.map(sec.circle_point(static_cast<double>(k) / c.points));
@@ -375,9 +377,10 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
       centre = {mid.real(), mid.imag()};
     }
     if (c.vortex_centre_given) centre = c.vortex_centre;
-    og = flow::make_o_grid(body, centre, c.far_radius * chord, c.radial_points, true, c.generated_ratio);
+    const grid::OGrid o = grid::make_o_grid(body, centre, c.far_radius * chord, c.radial_points, true, c.generated_ratio);
+    og = o.grid, generated_rings = o.generated_rings;
     out << "O-grid: " << og.linking.n_points() << " points (" << c.points << " x " << c.radial_points << "), "
-        << og.generated_rings << " rings from the elliptic generator (" << og.generation.iterations
+        << generated_rings << " rings from the elliptic generator (" << og.generation.iterations
         << " iterations)\n";
   }
   const auto t1 = clock::now();
@@ -420,7 +423,7 @@ int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
   if (!general) {
     j["body_points"] = c.points;
     j["radial_points"] = c.radial_points;
-    j["generated_rings"] = og.generated_rings;
+    j["generated_rings"] = generated_rings;
     j["far_radius_chords"] = c.far_radius;
   }
   j["chord"] = chord;

@@ -233,7 +233,30 @@ double exponential_k_for_first(int np, double first) {
   return bisect([&](double k) { return first - g(k); }, -700.0, 700.0);
 }
 
-std::vector<double> vinokur_two_sided(int np, double first, double last) {
+namespace {
+
+// The raw Vinokur spacings (s0, s1) whose discrete end spacings with np points are first and last.
+std::pair<double, double> vinokur_two_sided_parameters(int np, double first, double last) {
+  double s0 = first, s1 = last;
+  for (int it = 0; it < 500; ++it) {
+    const std::vector<double> t = vinokur_two_sided_raw(np, s0, s1);
+    const double a0 = t[1] - t[0], a1 = t.back() - t[t.size() - 2];
+    const double e0 = first / a0, e1 = last / a1;
+    if (std::abs(e0 - 1.0) < 1e-14 && std::abs(e1 - 1.0) < 1e-14) break;
+    s0 *= e0, s1 *= e1;
+    SEGWAVE_REQUIRE(std::isfinite(s0) && std::isfinite(s1) && s0 > 0 && s1 > 0,
+                    "vinokur: spacings first = " << first << ", last = " << last << " cannot be reached with " << np
+                                                 << " points");
+  }
+  const std::vector<double> t = vinokur_two_sided_raw(np, s0, s1);
+  const double a0 = t[1] - t[0], a1 = t.back() - t[t.size() - 2];
+  SEGWAVE_REQUIRE(std::abs(a0 / first - 1.0) < 1e-10 && std::abs(a1 / last - 1.0) < 1e-10,
+                  "vinokur: spacings first = " << first << ", last = " << last << " cannot be reached with " << np
+                                               << " points (reached " << a0 << ", " << a1 << ")");
+  return {s0, s1};
+}
+
+void require_vinokur_input(int np, double first, double last) {
   require_np(np, "vinokur");
   require_spacing(first, "vinokur", "first");
   require_spacing(last, "vinokur", "last");
@@ -245,27 +268,46 @@ std::vector<double> vinokur_two_sided(int np, double first, double last) {
   if (n == 2) {
     SEGWAVE_REQUIRE(std::abs(first + last - 1.0) < 1e-12,
                     "vinokur: with np = 3 first + last must be 1, got " << first << " + " << last);
-    return {0.0, first, 1.0};
+    return;
   }
   SEGWAVE_REQUIRE(first + last < 1.0, "vinokur: first + last spacing = " << first << " + " << last
                                                                          << " is not smaller than the interval");
-  double s0 = first, s1 = last;
-  std::vector<double> t;
-  for (int it = 0; it < 500; ++it) {
-    t = vinokur_two_sided_raw(np, s0, s1);
-    const double a0 = t[1] - t[0], a1 = t.back() - t[t.size() - 2];
-    const double e0 = first / a0, e1 = last / a1;
-    if (std::abs(e0 - 1.0) < 1e-14 && std::abs(e1 - 1.0) < 1e-14) return finish(std::move(t), "vinokur");
-    s0 *= e0, s1 *= e1;
-    SEGWAVE_REQUIRE(std::isfinite(s0) && std::isfinite(s1) && s0 > 0 && s1 > 0,
-                    "vinokur: spacings first = " << first << ", last = " << last << " cannot be reached with " << np
-                                                 << " points");
+}
+
+}  // namespace
+
+std::vector<double> vinokur_two_sided(int np, double first, double last) {
+  require_vinokur_input(np, first, last);
+  if (np == 3) return {0.0, first, 1.0};
+  const auto [s0, s1] = vinokur_two_sided_parameters(np, first, last);
+  return finish(vinokur_two_sided_raw(np, s0, s1), "vinokur");
+}
+
+std::vector<double> vinokur_two_sided_refined(int np, double first, double last, int level) {
+  SEGWAVE_REQUIRE(level >= 0 && level <= 20, "vinokur: refinement level " << level << " (need 0..20)");
+  require_vinokur_input(np, first, last);
+  const int scale = 1 << level;
+  const int np_fine = (np - 1) * scale + 1;
+  if (np == 3) {  // two intervals: the stretching through 0, first, 1 is not defined; split each interval evenly
+    std::vector<double> t(static_cast<std::size_t>(np_fine));
+    for (int k = 0; k < np_fine; ++k) {
+      const double u = static_cast<double>(k) / scale;
+      t[static_cast<std::size_t>(k)] = u <= 1.0 ? u * first : first + (u - 1.0) * (1.0 - first);
+    }
+    return finish(std::move(t), "vinokur");
   }
-  const double a0 = t[1] - t[0], a1 = t.back() - t[t.size() - 2];
-  SEGWAVE_REQUIRE(std::abs(a0 / first - 1.0) < 1e-10 && std::abs(a1 / last - 1.0) < 1e-10,
-                  "vinokur: spacings first = " << first << ", last = " << last << " cannot be reached with " << np
-                                               << " points (reached " << a0 << ", " << a1 << ")");
-  return finish(std::move(t), "vinokur");
+  // The same stretching function (the same B and A of Vinokur's formula) with 2^level
+  // times the intervals: the raw spacings scale with the interval count.
+  const auto [s0, s1] = vinokur_two_sided_parameters(np, first, last);
+  return finish(vinokur_two_sided_raw(np_fine, s0 / scale, s1 / scale), "vinokur");
+}
+
+std::vector<double> geometric_by_ratio_refined(int np, double ratio, int level) {
+  SEGWAVE_REQUIRE(level >= 0 && level <= 20, "geometric: refinement level " << level << " (need 0..20)");
+  require_np(np, "geometric");
+  SEGWAVE_REQUIRE(std::isfinite(ratio) && ratio > 0.0, "geometric: ratio = " << ratio << " (need > 0)");
+  const int scale = 1 << level;
+  return geometric_by_ratio((np - 1) * scale + 1, std::pow(ratio, 1.0 / scale));
 }
 
 std::vector<double> vinokur_one_sided(int np, double first) {

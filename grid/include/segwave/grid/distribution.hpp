@@ -52,6 +52,15 @@ double exponential_k_for_first(int np, double first);
 /// iteratively so that the discrete end spacings equal first and last.
 /// Requires first, last > 0 and first + last < 1 (np > 2), first = last = 1 for np = 2.
 std::vector<double> vinokur_two_sided(int np, double first, double last);
+/// vinokur_two_sided(np, first, last) refined `level` times: the same stretching function
+/// (Vinokur's B and A of the np-point distribution) sampled at (np - 1) 2^level + 1 points, so
+/// every 2^level-th point is a point of the np-point distribution (to round-off) and each level
+/// halves every spacing up to the stretching's variation across one interval. Level 0 is
+/// vinokur_two_sided itself.
+std::vector<double> vinokur_two_sided_refined(int np, double first, double last, int level);
+/// geometric_by_ratio(np, ratio) refined `level` times: (np - 1) 2^level intervals in the ratio
+/// ratio^(1 / 2^level), the np-point distribution's points every 2^level-th point.
+std::vector<double> geometric_by_ratio_refined(int np, double ratio, int level);
 /// Vinokur one-sided stretching with the first spacing (t = 1 + tanh(delta (xi - 1) / 2) /
 /// tanh(delta / 2), or its tan form), discrete first spacing made exact.
 std::vector<double> vinokur_one_sided(int np, double first);

@@ -32,7 +32,6 @@ void step_cost(benchmark::State& state) {
   o.generation.tolerance = 1e-5;  // as the hydrofoil cases
   FreeSurfaceParameters p;
   p.speed = speed_history(0.8, 0.0);
-  o.speed = p.speed;
   p.filter_every = 5;
   p.filter_points = 7;
   p.beaches = {{2.5, 4.0, 4.0}, {-1.0, -2.0, 3.0}};

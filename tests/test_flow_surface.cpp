@@ -46,7 +46,7 @@ TankRun tank(int ni, int nj, int periods, int steps_per_period) {
   p.gravity = g;
   FreeSurfaceIntegrator rk(solver, p);
   const double dt = T / steps_per_period;
-  const double e0 = wave_energy(s, solver.solve(s, 0).w, g);
+  const double e0 = wave_energy(s, solver.solve(s, state_stage(s, 0.0)).w, g);
   std::vector<double> crossings;
   double prev = s.eta[0];
   for (int n = 0; n < periods * steps_per_period + steps_per_period / 4; ++n) {
@@ -57,7 +57,7 @@ TankRun tank(int ni, int nj, int periods, int steps_per_period) {
   TankRun r;
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   r.period_error = period / T - 1.0;
-  r.energy_drift = wave_energy(s, solver.solve(s, 0).w, g) / e0 - 1.0;
+  r.energy_drift = wave_energy(s, solver.solve(s, state_stage(s, 0.0)).w, g) / e0 - 1.0;
   r.stages = solver.timing().stages;
   return r;
 }

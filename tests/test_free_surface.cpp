@@ -90,7 +90,7 @@ TEST(FreeSurface, StandingWavePeriodFollowsLinearDispersionAndEnergyIsConserved)
   FreeSurfaceIntegrator rk(tank, p);
   FreeSurfaceState s = standing_wave(tank, 0.002);  // ak = 0.0063
   const double T = 2 * std::numbers::pi / omega(), dt = T / 200;
-  const double e0 = wave_energy(s, tank.solve(s, 0).w, g);
+  const double e0 = wave_energy(s, tank.solve(s, state_stage(s, 0.0)).w, g);
   // Period from the downward zero crossings of eta(0, t), over 20 periods.
   std::vector<double> crossings;
   double prev = s.eta[0];
@@ -102,7 +102,7 @@ TEST(FreeSurface, StandingWavePeriodFollowsLinearDispersionAndEnergyIsConserved)
   ASSERT_GE(crossings.size(), 20u);
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   EXPECT_NEAR(period / T, 1.0, 2e-4) << "period " << period << " linear " << T;
-  const double e1 = wave_energy(s, tank.solve(s, 0).w, g);
+  const double e1 = wave_energy(s, tank.solve(s, state_stage(s, 0.0)).w, g);
   EXPECT_NEAR(e1 / e0, 1.0, 1e-4);
 }
 
@@ -187,9 +187,9 @@ TEST(FreeSurface, BeachAbsorbsTheWaveEnergy) {
     p.beaches = {{0.5 * L, L, 5.0, to_mean}};
     FreeSurfaceIntegrator rk(tank, p);
     FreeSurfaceState s = standing_wave(tank, 0.002);
-    const double e0 = wave_energy(s, tank.solve(s, 0).w, g);
+    const double e0 = wave_energy(s, tank.solve(s, state_stage(s, 0.0)).w, g);
     for (int n = 0; n < 1000; ++n) rk.step(s, 0.005);
-    const double e1 = wave_energy(s, tank.solve(s, 0).w, g);
+    const double e1 = wave_energy(s, tank.solve(s, state_stage(s, 0.0)).w, g);
     std::printf("beach, potential to %s: energy left %.4g\n", to_mean ? "mean" : "zero", e1 / e0);
     // relaxing phi_s to 0 also damps the mode's part that is uniform over the zone
     EXPECT_LT(e1 / e0, to_mean ? 0.02 : 0.01);

@@ -45,6 +45,16 @@ FreeSurfaceState still(const FlowSurfaceSolver& solver) {
   return s;
 }
 
+// The stage at s.time of a step that started at step_start, in a stream U (the last stage
+// of a one-stage step: the wake carried over U (s.time - step_start)).
+coupling::Stage stage_after(const FreeSurfaceState& s, double step_start) {
+  coupling::Stage st = coupling::state_stage(s, U);
+  st.step_start = step_start;
+  st.index = 3;
+  st.travel = U * (s.time - step_start);
+  return st;
+}
+
 // R. T. Jones's approximation of Wagner's function, s = 2 U t / c semichords travelled.
 double wagner(double s) { return 1.0 - 0.165 * std::exp(-0.0455 * s) - 0.335 * std::exp(-0.3 * s); }
 
@@ -56,7 +66,7 @@ TEST(LiftingSurface, LiftAfterAnImpulsiveStartFollowsWagner) {
   // condition tends to the steady one.
   FreeSurfaceState s = still(solver);
   s.time = 1e6;
-  const double gamma_steady = solver.solve(s, U).circulation;
+  const double gamma_steady = solver.solve(s, stage_after(s, 0.0)).circulation;
   // Thin-aerofoil sign: the stream in +x, nose up: clockwise circulation, lift up.
   EXPECT_LT(gamma_steady, 0.0);
   const double cl_kj = -2.0 * gamma_steady / (U * chord);
@@ -68,11 +78,12 @@ TEST(LiftingSurface, LiftAfterAnImpulsiveStartFollowsWagner) {
     // sample) against Kutta-Joukowski, and no drag in a steady flow without waves.
     FreeSurfaceState steady = still(solver);
     steady.wake_jump.assign(static_cast<std::size_t>(solver.n_wake_points()),
-                            solver.solve(s, U).wake_jump[0]);
-    steady.time = steady.wake_time = 0.0;
-    const auto f = solver.solve(steady, U);
-    ASSERT_TRUE(f.has_forces);
-    const double cl = f.lift / (0.5 * U * U * chord), cd = f.drag / (0.5 * U * U * chord);
+                            solver.solve(s, stage_after(s, 0.0)).wake_jump[0]);
+    steady.time = 0.0;
+    const auto f = solver.solve(steady, coupling::state_stage(steady, U));
+    const auto forces = coupling::PressureForces().evaluate(steady.time, f);
+    ASSERT_TRUE(forces.has_value());
+    const double cl = forces->lift / (0.5 * U * U * chord), cd = forces->drag / (0.5 * U * U * chord);
     std::printf("steady: pressure C_L %.4f, C_D %.2e, Gamma %.6f\n", cl, cd, f.circulation);
     EXPECT_NEAR(f.circulation, gamma_steady, 1e-4 * std::abs(gamma_steady));
     EXPECT_NEAR(cl, cl_kj, 0.03 * cl_kj);
@@ -80,7 +91,7 @@ TEST(LiftingSurface, LiftAfterAnImpulsiveStartFollowsWagner) {
     // (measured; the leading-edge suction is under-resolved): the wave resistance of the
     // hydrofoil cases carries this error (docs/validation.md).
     EXPECT_LT(std::abs(cd), 0.012);
-    lift_steady = f.lift;
+    lift_steady = forces->lift;
   }
 
   // Impulsive start: per step one stage from the step's start to its end (the wake
@@ -91,19 +102,19 @@ TEST(LiftingSurface, LiftAfterAnImpulsiveStartFollowsWagner) {
   const int per = 40;                   // steps per chord travelled: 0.05 semichords per step
   const double dt = chord / (per * U);  // (160 changes the ratios below by < 0.01)
   std::vector<double> t_out, lift_ratio, gamma_ratio;
+  coupling::PressureForces pressure;
   for (int n = 0; n < 10 * per; ++n) {
-    s.wake_time = n * dt;
     s.time = (n + 1) * dt;
-    s.wake_jump = solver.solve(s, U).wake_jump;
-    s.wake_time = s.time;
-    const auto f = solver.solve(s, U);
-    ASSERT_TRUE(f.has_forces);
+    s.wake_jump = solver.solve(s, stage_after(s, n * dt)).wake_jump;
+    const auto f = solver.solve(s, coupling::state_stage(s, U));
+    const auto forces = pressure.evaluate(s.time, f);
+    ASSERT_TRUE(forces.has_value());
     // Kelvin: nothing has reached the downstream end yet (the start is 0.1 m from the
     // trailing edge at most 2 m in 400 steps; the cut is 4.9 m long; the interpolation
     // smears the front, so not exactly 0)
     ASSERT_LT(std::abs(f.wake_jump.back()), 1e-12 * std::abs(gamma_steady));
     t_out.push_back(s.time);
-    lift_ratio.push_back(f.lift / lift_steady);
+    lift_ratio.push_back(forces->lift / lift_steady);
     gamma_ratio.push_back(f.circulation / gamma_steady);
   }
   // Wagner's function is the circulatory LIFT after the start (the bound circulation

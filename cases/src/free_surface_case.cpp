@@ -240,7 +240,6 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
   }
   if (!problems.empty()) throw InputError(file.string(), std::move(problems));
   c.parameters.speed = coupling::speed_history(c.speed, c.ramp);
-  c.flow.speed = c.parameters.speed;
   return c;
 }
 
@@ -295,6 +294,7 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
   };
   coupling::FreeSurfaceIntegrator rk(solver, c.parameters);
   std::vector<double> probe_t, probe_eta, energy;
+  coupling::PressureForces pressure;
   auto history = [&](const coupling::FreeSurfaceState& st, const coupling::SurfaceFlow& f) {
     const auto [lo, hi] = std::minmax_element(st.eta.begin(), st.eta.end());
     energy.push_back(coupling::wave_energy(st, f.w, c.parameters.gravity));
@@ -302,10 +302,10 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
          << energy.back() << ',' << st.eta.front() << '\n';
     probe_t.push_back(st.time);
     probe_eta.push_back(st.eta.front());
-    if (f.has_forces) {
+    if (const auto F = pressure.evaluate(st.time, f)) {
       forces << st.time << ',' << st.step << ',' << c.parameters.speed(st.time) << ',' << f.circulation << ','
-             << f.lift << ',' << f.drag << ',' << f.lift / q_ref << ',' << f.drag / q_ref << '\n';
-      force_history.push_back({st.time, f.circulation, f.lift, f.drag});
+             << F->lift << ',' << F->drag << ',' << F->lift / q_ref << ',' << F->drag / q_ref << '\n';
+      force_history.push_back({st.time, f.circulation, F->lift, F->drag});
     }
   };
   if (!append) output(s);
@@ -316,8 +316,8 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
     try {
       // The step's first stage solves at the state before the step: its history line.
       const coupling::FreeSurfaceState before = s;
-      const coupling::SurfaceFlow f = rk.step(s, dt);
-      history(before, f);
+      const coupling::StepFlows flows = rk.step(s, dt);
+      history(before, flows.start);
     } catch (const NumericalError& e) {
       failure = e.what();
       break;
@@ -340,7 +340,7 @@ int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const s
     }
   }
   err << "\n";
-  if (failure.empty()) history(s, solver.solve(s, c.parameters.speed(s.time)));
+  if (failure.empty()) history(s, rk.flow_at(s));
   coupling::write_checkpoint(dir / "checkpoint.txt", s);
   postprocess::write_pvd(dir / "grid.pvd", pvd);
   surf.close();  // complete before the plot script reads them

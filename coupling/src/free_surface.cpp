@@ -27,6 +27,20 @@ std::function<double(double)> speed_history(double U0, double ramp) {
   };
 }
 
+double stream_travel(const std::function<double(double)>& speed, double t0, double t1) {
+  if (!(t1 > t0)) return 0.0;
+  return (t1 - t0) * (speed(t0) + 4.0 * speed(0.5 * (t0 + t1)) + speed(t1)) / 6.0;
+}
+
+Stage state_stage(const FreeSurfaceState& state, double speed) {
+  Stage st;
+  st.step_start = st.time = state.time;
+  st.speed = speed;
+  st.eta_x = derivative(state.x, state.eta);
+  st.phi_x = derivative(state.x, state.phi_s);
+  return st;
+}
+
 std::vector<double> derivative(const std::vector<double>& x, const std::vector<double>& f) {
   const std::size_t n = x.size();
   SEGWAVE_REQUIRE(n >= 3 && f.size() == n, "derivative: need at least 3 stations and one value per station");
@@ -80,11 +94,14 @@ double stable_time_step(const std::vector<double>& x, double g, double U_max, do
   return courant * dt;
 }
 
-void free_surface_rhs(const FreeSurfaceState& s, const std::vector<double>& w, double U,
+void free_surface_rhs(const FreeSurfaceState& s, const Stage& stage, const std::vector<double>& w,
                       const FreeSurfaceParameters& p, std::vector<double>& eta_t, std::vector<double>& phi_t) {
   const std::size_t n = s.x.size();
-  const auto ex = derivative(s.x, s.eta);
-  const auto px = derivative(s.x, s.phi_s);
+  SEGWAVE_REQUIRE(stage.eta_x.size() == n && stage.phi_x.size() == n,
+                  "free surface: stage slopes for " << stage.eta_x.size() << " stations, the state has " << n);
+  const std::vector<double>& ex = stage.eta_x;
+  const std::vector<double>& px = stage.phi_x;
+  const double U = stage.speed;
   eta_t.resize(n);
   phi_t.resize(n);
   // The potential each beach relaxes to: its nu-weighted mean over the zone, or 0.
@@ -133,17 +150,18 @@ FreeSurfaceIntegrator::FreeSurfaceIntegrator(SurfaceSolver& solver, FreeSurfaceP
 
 namespace {
 
-void check_stage(const FreeSurfaceState& s, const FreeSurfaceParameters& p, const char* where) {
-  const auto ex = derivative(s.x, s.eta);
+// A stage's surface (eta_x its slope): finite and within the slope limit.
+void check_stage(const FreeSurfaceState& s, const std::vector<double>& eta_x, const FreeSurfaceParameters& p,
+                 const char* where) {
   for (std::size_t j = 0; j < s.x.size(); ++j) {
     if (!std::isfinite(s.eta[j]) || !std::isfinite(s.phi_s[j])) {
       std::ostringstream m;
       m << "free surface: non-finite value at x = " << s.x[j] << " (" << where << ", t = " << s.time << ")";
       throw NumericalError(m.str());
     }
-    if (std::abs(ex[j]) > p.max_slope) {
+    if (std::abs(eta_x[j]) > p.max_slope) {
       std::ostringstream m;
-      m << "free surface: slope |eta_x| = " << std::abs(ex[j]) << " at x = " << s.x[j] << " exceeds the limit "
+      m << "free surface: slope |eta_x| = " << std::abs(eta_x[j]) << " at x = " << s.x[j] << " exceeds the limit "
         << p.max_slope << " (" << where << ", t = " << s.time
         << "): the wave is breaking or the surface is no longer single-valued";
       throw NumericalError(m.str());
@@ -153,7 +171,19 @@ void check_stage(const FreeSurfaceState& s, const FreeSurfaceParameters& p, cons
 
 }  // namespace
 
-SurfaceFlow FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
+Stage FreeSurfaceIntegrator::stage(const FreeSurfaceState& state, double step_start, int index) const {
+  Stage st = state_stage(state, p_.speed(state.time));
+  st.step_start = step_start;
+  st.index = index;
+  st.travel = stream_travel(p_.speed, step_start, state.time);
+  return st;
+}
+
+SurfaceFlow FreeSurfaceIntegrator::flow_at(const FreeSurfaceState& state) {
+  return solver_->solve(state, stage(state, state.time, 0));
+}
+
+StepFlows FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
   SEGWAVE_REQUIRE(dt > 0, "time step dt = " << dt << " must be positive");
   const std::size_t n = state.x.size();
   SEGWAVE_REQUIRE(state.eta.size() == n && state.phi_s.size() == n,
@@ -162,29 +192,31 @@ SurfaceFlow FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
   const double t0 = state.time;
   static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
   static constexpr double b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
-  FreeSurfaceState stage = state;
+  // The stage states keep the step's start wake (wake_jump at t0); each stage's record
+  // says how far the stream has carried it since.
+  FreeSurfaceState at = state;
   std::vector<double> eta_acc(state.eta), phi_acc(state.phi_s), et, pt;
-  SurfaceFlow first, last;
+  StepFlows flows;
   for (int k = 0; k < 4; ++k) {
-    stage.time = t0 + c[k] * dt;
-    const double U = p_.speed(stage.time);
-    SurfaceFlow flow = solver_->solve(stage, U);
+    at.time = t0 + c[k] * dt;
+    const Stage st = stage(at, t0, k);
+    if (k > 0) check_stage(at, st.eta_x, p_, "Runge-Kutta stage");
+    SurfaceFlow flow = solver_->solve(at, st);
     SEGWAVE_REQUIRE(flow.w.size() == n, "surface solver returned " << flow.w.size() << " values for " << n << " stations");
-    if (k == 0) first = flow;
-    if (k == 3) last = flow;
-    free_surface_rhs(stage, flow.w, U, p_, et, pt);
+    free_surface_rhs(at, st, flow.w, p_, et, pt);
     for (std::size_t j = 0; j < n; ++j) {
       eta_acc[j] += dt * b[k] * et[j];
       phi_acc[j] += dt * b[k] * pt[j];
     }
     if (k < 3) {
       for (std::size_t j = 0; j < n; ++j) {
-        stage.eta[j] = state.eta[j] + dt * c[k + 1] * et[j];
-        stage.phi_s[j] = state.phi_s[j] + dt * c[k + 1] * pt[j];
+        at.eta[j] = state.eta[j] + dt * c[k + 1] * et[j];
+        at.phi_s[j] = state.phi_s[j] + dt * c[k + 1] * pt[j];
       }
-      stage.circulation = flow.circulation;
-      check_stage(stage, p_, "Runge-Kutta stage");
+      at.circulation = flow.circulation;
     }
+    if (k == 0) flows.start = std::move(flow);
+    if (k == 3) flows.end = std::move(flow);
   }
   FreeSurfaceState next = state;
   next.eta = std::move(eta_acc);
@@ -194,9 +226,8 @@ SurfaceFlow FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
   // The last stage sits at the end of the step: its wake is the new state's (it was
   // carried with the stream from the step's start, the trailing-edge value from the Kutta
   // condition on the predicted surface; the next step's first stage recomputes it).
-  next.circulation = last.circulation;
-  next.wake_jump = std::move(last.wake_jump);
-  next.wake_time = next.time;
+  next.circulation = flows.end.circulation;
+  next.wake_jump = flows.end.wake_jump;
   for (double v : next.wake_jump)
     if (!std::isfinite(v)) throw NumericalError("free surface: non-finite wake jump at t = " + std::to_string(next.time));
   if (p_.filter_every > 0 && next.step % p_.filter_every == 0) {
@@ -204,9 +235,9 @@ SurfaceFlow FreeSurfaceIntegrator::step(FreeSurfaceState& state, double dt) {
     filter(next.eta);
     filter(next.phi_s);
   }
-  check_stage(next, p_, "end of step");
+  check_stage(next, derivative(next.x, next.eta), p_, "end of step");
   state = std::move(next);  // only now: a failed step leaves the last good state
-  return first;
+  return flows;
 }
 
 void write_checkpoint(const std::filesystem::path& file, const FreeSurfaceState& s) {
@@ -252,7 +283,6 @@ FreeSurfaceState read_checkpoint(const std::filesystem::path& file) {
   }
   const auto m = static_cast<std::size_t>(real("number of wake values"));
   for (std::size_t j = 0; j < m; ++j) s.wake_jump.push_back(real("wake jump"));
-  s.wake_time = s.time;
   return s;
 }
 

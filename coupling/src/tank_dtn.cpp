@@ -34,7 +34,7 @@ std::vector<double> TankDtN::stations() const {
   return x;
 }
 
-SurfaceFlow TankDtN::solve(const FreeSurfaceState& state, double) {
+SurfaceFlow TankDtN::solve(const FreeSurfaceState& state, const Stage&) {
   const std::size_t n = static_cast<std::size_t>(n_ + 1);
   SEGWAVE_REQUIRE(state.phi_s.size() == n, "tank: " << state.phi_s.size() << " stations, expected " << n);
   SurfaceFlow f;

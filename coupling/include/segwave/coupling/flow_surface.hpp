@@ -8,25 +8,17 @@
 ///
 /// Lifting bodies (docs/coupling.md, "Lifting bodies"): a wake cut from the trailing edge
 /// to the downstream boundary (one or more M connections in order). Its jump is carried
-/// with the stream, semi-Lagrangian along the cut: at a stage a time tau after the step's
-/// start, the cut point at arc length s takes the start-of-step jump from s - d (d the
-/// distance the stream travelled in tau); points with s < d take the circulation shed
-/// since, linear in time between the start-of-step value and the stage's own. The stage's
-/// bound circulation Gamma enters linearly (phi = phi_0 + Gamma phi_1, one factorisation,
-/// two right-hand sides) and is fixed by the Kutta condition (equal and opposite
-/// tangential velocity at the two body points next to the trailing edge). Unconditionally
-/// stable for any time step, exact for a uniform stream up to the linear interpolation.
-/// A stage far from its step's start (time - wake_time large) carries the trailing-edge
-/// value over the whole cut: one solve then gives the steady lifting flow.
+/// with the stream (transport_wake), and the stage's bound circulation Gamma, which enters
+/// linearly (flow::LiftingProblem: phi = phi_0 + Gamma phi_1, one factorisation, two
+/// right-hand sides), is fixed by the Kutta condition. Unconditionally stable for any time
+/// step, exact for a uniform stream up to the linear interpolation. A stage far from its
+/// step's start (a long travel) carries the trailing-edge value over the whole cut: one
+/// solve then gives the steady lifting flow.
 ///
-/// Forces (lift +y, drag +x, per unit span / rho, hydrostatics excluded) by integrating
-/// p / rho = -(phi_t + |V|^2 / 2 - U^2 / 2) over the body polygon, at the first stage of
-/// every step (stage time == wake time); phi_t at the body points (fixed in the body frame)
-/// from the previous steps: second-order backward difference once two earlier steps of
-/// the same length exist, first order after one, none at the first solve after a start or
-/// a resume (the history is not checkpointed).
-#include <functional>
+/// Forces are not part of a solve: PressureForces evaluates them after a step from the
+/// solve at the step's start, with the phi_t history as its own explicit state.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "segwave/coupling/free_surface.hpp"
@@ -39,6 +31,20 @@ namespace segwave::coupling {
 /// mass that turns the consistent flux R_i at a surface point into d(phi)/dn.
 std::vector<double> lumped_lengths(const grid::Coordinates& xy, const std::vector<int>& points);
 
+/// The wake's jump at a stage, linear in the stage's trailing-edge circulation Gamma:
+/// jump(k) = carried[k] + Gamma shed[k] at the cut points of arc length s[k] from the
+/// trailing edge (s[0] = 0, increasing), semi-Lagrangian along the cut. A point with
+/// s >= travel takes the start-of-step jump at s - travel (linear interpolation); one
+/// with s < travel was shed within the stage, at the fraction 1 - s / travel of its time:
+/// carried = (s / travel) J0 (J0 the start-of-step trailing-edge value) and shed =
+/// 1 - s / travel, linear in time between the two circulations. An empty start: no wake
+/// yet (zero).
+struct WakeStage {
+  std::vector<double> carried;
+  std::vector<double> shed;
+};
+WakeStage transport_wake(const std::vector<double>& s, const std::vector<double>& start_jump, double travel);
+
 struct FlowSurfaceOptions {
   std::vector<grid::SideRef> surface;     ///< fixed sides that form the free surface
   /// The body: fixed sides with the body condition, in loop order for forces and the
@@ -47,15 +53,15 @@ struct FlowSurfaceOptions {
   /// (empty: a non-lifting body, no circulation). The Kutta condition fixes the
   /// circulation at every stage.
   flow::LiftingBody body;
-  /// U(t): the distance the wake travels within a stage (empty: U of the stage times tau).
-  std::function<double(double)> speed;
   grid::GenerationOptions generation;     ///< grid regeneration at every stage
 };
 
 class FlowSurfaceSolver : public SurfaceSolver {
  public:
   FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions options);
-  SurfaceFlow solve(const FreeSurfaceState& state, double U) override;
+  /// Moves the surface to state.eta, regenerates, solves and returns W; the wake from
+  /// state.wake_jump (at stage.step_start) carried by stage.travel, U = stage.speed.
+  SurfaceFlow solve(const FreeSurfaceState& state, const Stage& stage) override;
 
   const MovingGrid& grid() const { return *grid_; }
   /// Stations of the free surface (its points' x, increasing).
@@ -76,18 +82,40 @@ class FlowSurfaceSolver : public SurfaceSolver {
   const Timing& timing() const { return timing_; }
 
  private:
-  void forces(double time, const flow::BodySurface& body, SurfaceFlow& out);
-
   FlowSurfaceOptions options_;
   std::unique_ptr<MovingGrid> grid_;
   std::unique_ptr<flow::LiftingProblem> lifting_;
   flow::Potential potential_;
+  Timing timing_;
+};
+
+/// Lift and drag per unit span / rho, hydrostatics excluded (m^3/s^2): lift along +y,
+/// drag along +x (the wave resistance in a steady state).
+struct BodyForces {
+  double lift = 0.0;
+  double drag = 0.0;
+};
+
+/// The pressure forces on the body over a run, p / rho = -(phi_t + vt^2 / 2 - U^2 / 2)
+/// integrated over the body polygon (the constant drops out), evaluated after each step
+/// from the solve at the step's start (StepFlows::start). phi_t at the body points, fixed
+/// in the body frame, from the body potential at the earlier evaluations: second-order
+/// backward differences once two earlier ones of the same interval exist, first order
+/// after one, 0 at the first (a start, or a resume: this history is not in the checkpoint).
+/// The history is this object's state; surface solves neither read nor change it.
+class PressureForces {
+ public:
+  /// The forces of a flow solved at `time`; nullopt without a body. Records its body
+  /// potential for the next evaluations; an evaluation at or before an earlier one's time
+  /// (a repeated or resumed time) first drops those samples.
+  std::optional<BodyForces> evaluate(double time, const SurfaceFlow& flow);
+
+ private:
   struct Sample {
     double time = 0.0;
     std::vector<double> phi;  ///< body loop values
   };
-  std::vector<Sample> history_;                  ///< body loop at the last step starts (newest last)
-  Timing timing_;
+  std::vector<Sample> history_;  ///< the last two evaluations, newest last
 };
 
 }  // namespace segwave::coupling

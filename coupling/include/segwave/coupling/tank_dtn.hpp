@@ -11,7 +11,7 @@ class TankDtN : public SurfaceSolver {
  public:
   /// Stations must be x_j = j L / N, j = 0..N (N >= 2).
   TankDtN(double length, double depth, int n_intervals);
-  SurfaceFlow solve(const FreeSurfaceState& state, double U) override;
+  SurfaceFlow solve(const FreeSurfaceState& state, const Stage& stage) override;
   /// The stations of this tank.
   std::vector<double> stations() const;
 

@@ -40,6 +40,7 @@ add_subdirectory(grid)
 add_subdirectory(flow)
 add_subdirectory(coupling)
 add_subdirectory(postprocess)
+add_subdirectory(linear)
 add_subdirectory(cases)
 
 enable_testing()

@@ -5,7 +5,7 @@ list(REMOVE_ITEM segwave_app_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(segwave_app ${segwave_app_sources})
 add_library(segwave::app ALIAS segwave_app)
 target_include_directories(segwave_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(segwave_app PUBLIC segwave::grid segwave::coupling segwave::flow segwave::postprocess CLI11::CLI11
+target_link_libraries(segwave_app PUBLIC segwave::grid segwave::coupling segwave::flow segwave::postprocess segwave::linear CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus segwave_options)
 
 add_executable(segwave src/main.cpp)

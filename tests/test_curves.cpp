@@ -6,6 +6,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "gauss_legendre.hpp"
 #include "segwave/grid/curve.hpp"
 #include "segwave/core/error.hpp"
 
@@ -16,26 +17,7 @@ namespace {
 
 // Independent 16-point Gauss-Legendre composite rule (nodes computed by Newton on P_16).
 double integrate(const std::function<double(double)>& f, double a, double b, int panels) {
-  static const auto rule = [] {
-    constexpr int n = 16;
-    std::vector<std::pair<double, double>> r;
-    for (int i = 1; i <= n; ++i) {
-      double x = std::cos(pi * (i - 0.25) / (n + 0.5)), dp = 0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1, p1 = x;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-          p0 = p1, p1 = p2;
-        }
-        dp = n * (x * p1 - p0) / (x * x - 1);
-        const double dx = p1 / dp;
-        x -= dx;
-        if (std::abs(dx) < 1e-16) break;
-      }
-      r.push_back({x, 2 / ((1 - x * x) * dp * dp)});
-    }
-    return r;
-  }();
+  static const auto rule = test_quadrature::gauss_legendre(16);
   double sum = 0;
   const double h = (b - a) / panels;
   for (int k = 0; k < panels; ++k) {

@@ -2,6 +2,7 @@
 
 #include "algebraic_command.hpp"
 #include "commands.hpp"
+#include "linear_command.hpp"
 #include "plot_command.hpp"
 #include "run_command.hpp"
 #include "segwave/core/error.hpp"
@@ -27,6 +28,7 @@ int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::os
   subs.push_back(add_algebraic_command(app));
   subs.push_back(add_run_command(app));
   subs.push_back(add_plot_command(app));
+  subs.push_back(add_linear_command(app));
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);

@@ -368,9 +368,9 @@ TEST(LinearPanels, DuncanFoilConvergesAtSecondOrderAndItsResistanceMatchesTheTra
   EXPECT_LT(ra.error_bar, 4e-5 * ra.extrapolated);
   EXPECT_LT(rl.error_bar, 7e-5 * rl.extrapolated);
   // Pressure drag and g A^2 / 4: the extrapolated values agree within their error bars and
-  // 1e-4 (measured 5e-5 relative); on the finest level within 3 %.
+  // 1e-4 (measured 1.3e-4 relative, F_x's GCI 1.2 %); on the finest level within 1.5 % (0.97 %).
   EXPECT_LT(std::abs(rf.extrapolated - rr.extrapolated), rf.error_bar + rr.error_bar + 1e-4 * rr.extrapolated);
-  EXPECT_LT(std::abs(fx[2] - R[2]), 3e-2 * R[2]);
+  EXPECT_LT(std::abs(fx[2] - R[2]), 1.5e-2 * R[2]);
   // Hess-Smith (Giesing & Smith's source-and-vortex form) approaches the same train.
   EXPECT_LT(std::abs(A_hs[1] - ra.extrapolated), 0.6 * std::abs(A_hs[0] - ra.extrapolated));
   EXPECT_LT(std::abs(A_hs[1] - ra.extrapolated), 3e-3 * ra.extrapolated);

@@ -1,0 +1,30 @@
+"""Helpers shared by tables.py and figures.py: run `segwave linear` on a case text, save a figure."""
+import json
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SEGWAVE = os.path.join(ROOT, "build", "release", "cases", "segwave")
+
+
+def run_case(segwave, out, name, text):
+    """Writes out/name/case.toml, runs `segwave linear` into out/name; returns (summary, directory)."""
+    d = os.path.join(out, name)
+    os.makedirs(d, exist_ok=True)
+    f = os.path.join(d, "case.toml")
+    with open(f, "w") as fh:
+        fh.write(text)
+    res = subprocess.run([segwave, "linear", f, "--out", d], capture_output=True, text=True)
+    if res.returncode != 0:
+        sys.exit(f"segwave linear failed for {name}:\n{res.stderr}")
+    with open(os.path.join(d, "summary.json")) as fh:
+        return json.load(fh), d
+
+
+def save_figure(fig, name):
+    """Lays out and writes docs/figures/<name>."""
+    fig.tight_layout()
+    png = os.path.join(ROOT, "docs", "figures", name)
+    fig.savefig(png, dpi=110)
+    print(f"wrote {png}")

@@ -3,4 +3,4 @@ file(GLOB segwave_postprocess_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 add_library(segwave_postprocess ${segwave_postprocess_sources})
 add_library(segwave::postprocess ALIAS segwave_postprocess)
 target_include_directories(segwave_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(segwave_postprocess PUBLIC segwave::grid PRIVATE segwave_options)
+target_link_libraries(segwave_postprocess PUBLIC segwave::grid nlohmann_json::nlohmann_json PRIVATE segwave_options)

@@ -130,7 +130,7 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
         << two(b[static_cast<std::size_t>(k - 1)]) << std::setw(6) << two(b[static_cast<std::size_t>(k)]) << '\n';
     }
   }
-  postprocess::StructuredBlock block{"multi-surface", g.ni, g.nj, g.x, g.y, {}, {}};
+  postprocess::StructuredBlock block{"multi-surface", g.ni, g.nj, g.x, g.y, {}, {}, {}};
   postprocess::write_vtm(dir, "grid", {block});
   out << "grid " << g.ni << " x " << g.nj << " from " << n_surfaces << " surfaces (" << blending << ")\n"
       << "wrote " << (dir / "grid.csv").string() << ", surfaces.csv, blending.txt, grid.vtm\n";

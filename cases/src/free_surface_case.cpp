@@ -5,7 +5,6 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <numbers>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -15,8 +14,8 @@
 #include "segment_blocks.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/postprocess/plot.hpp"
+#include "segwave/postprocess/reference.hpp"
 #include "segwave/postprocess/vtk.hpp"
-#include "segwave/postprocess/wave_metrics.hpp"
 
 namespace segwave::app {
 namespace {
@@ -60,60 +59,6 @@ std::vector<grid::SideRef> sides_from(const toml::node* node, const std::string&
     out.push_back({static_cast<int>(*seg) - 1, *sd});
   }
   return out;
-}
-
-void write_csv_header(std::ofstream& f, const char* header) {
-  f << header << '\n' << std::setprecision(12);
-}
-
-std::vector<postprocess::StructuredBlock> field_blocks(const coupling::FlowSurfaceSolver& solver) {
-  const std::vector<double>& phi = solver.potential().phi;
-  return segment_blocks(solver.grid().linking(), solver.grid().coordinates(), "phi",
-                        [&phi](int g) { return g >= 0 && !phi.empty() ? phi[g] : 0.0; });
-}
-
-// The final profile against the measured one (Duncan 1983): wave figures of both, the
-// shift that aligns the first troughs, the differences; and the comparison PNG.
-nlohmann::json duncan_comparison(const FreeSurfaceCase& c, const coupling::FreeSurfaceState& s, const fs::path& dir) {
-  std::vector<double> xm, em;
-  std::ifstream in(c.data_file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    double a = 0, b = 0;
-    if (ls >> a >> b) xm.push_back(a * c.data_unit), em.push_back(b * c.data_unit);
-  }
-  nlohmann::json j;
-  j["data"] = c.data_file.filename().string();
-  try {
-    const auto m = postprocess::wave_metrics(xm, em);
-    // The computed train inside the window: behind the bow of the foil, ahead of the beach
-    // (the damping zone changes the waves' length and height).
-    std::vector<double> xs, es;
-    for (std::size_t a = 0; a < s.x.size(); ++a)
-      if (s.x[a] >= c.window_begin && s.x[a] <= c.window_end) xs.push_back(s.x[a]), es.push_back(s.eta[a]);
-    const auto k = postprocess::wave_metrics(xs, es);
-    const auto cmp = postprocess::compare_profiles(xs, es, xm, em);
-    j["measured"] = {{"wavelength", m.wavelength}, {"first_trough", m.first_trough}, {"first_crest", m.first_crest},
-                     {"first_trough_x", m.first_trough_x}};
-    j["computed"] = {{"wavelength", k.wavelength}, {"first_trough", k.first_trough}, {"first_crest", k.first_crest},
-                     {"first_trough_x", k.first_trough_x}, {"first_crest_x", k.first_crest_x}};
-    j["relative_difference"] = {{"wavelength", k.wavelength / m.wavelength - 1},
-                                {"first_trough", k.first_trough / m.first_trough - 1},
-                                {"first_crest", k.first_crest / m.first_crest - 1}};
-    j["phase_alignment"] = "measured x = computed x + shift (first troughs coincide)";
-    j["shift"] = cmp.shift;
-    j["rms_difference"] = cmp.rms_difference;
-    j["max_difference"] = cmp.max_difference;
-    j["compared_points"] = cmp.n_points;
-    std::ofstream f(dir / "duncan_profile.csv");
-    f << "x_shifted,eta\n" << std::setprecision(10);
-    for (std::size_t a = 0; a < s.x.size(); ++a) f << s.x[a] + cmp.shift << ',' << s.eta[a] << '\n';
-  } catch (const Error& e) {
-    j["error"] = std::string("no comparison: ") + e.what();
-  }
-  return j;
 }
 
 }  // namespace
@@ -213,8 +158,7 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
       const toml::array* win = (*ref)["window"].as_array();
       const auto radius = (*ref)["radius"].value<double>();
       if (kind == "cylinder" && depth && radius && win && win->size() == 2 && c.speed > 0) {
-        const double k0 = c.parameters.gravity / (c.speed * c.speed);
-        c.linear_amplitude = 4 * std::numbers::pi * k0 * *radius * *radius * std::exp(-k0 * *depth);
+        c.linear_amplitude = postprocess::cylinder_wave_amplitude(c.parameters.gravity, c.speed, *radius, *depth);
         c.window_begin = (*win)[0].value_or(0.0);
         c.window_end = (*win)[1].value_or(0.0);
       } else if (kind == "duncan" && (*ref)["data"].value<std::string>()) {
@@ -229,8 +173,7 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
         if (!fs::exists(c.data_file))
           problems.push_back(where(file, ref) + ": [reference] data file " + c.data_file.string() + " does not exist");
       } else if (kind == "standing_wave" && depth && c.wavenumber > 0) {
-        const double k = c.wavenumber;
-        c.linear_period = 2 * std::numbers::pi / std::sqrt(c.parameters.gravity * k * std::tanh(k * *depth));
+        c.linear_period = postprocess::standing_wave_period(c.parameters.gravity, c.wavenumber, *depth);
       } else {
         problems.push_back(where(file, ref) + ": [reference] needs kind = \"standing_wave\" (depth, and a wavenumber) or "
                                               "\"cylinder\" (radius, depth, window = [x0, x1], and a speed) or \"duncan\" (data = \"<file>\", "
@@ -243,233 +186,261 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
   return c;
 }
 
-int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const std::string& resume,
-                          std::ostream& out, std::ostream& err) {
-  using clock = std::chrono::steady_clock;
-  const auto t_start = clock::now();
-  coupling::FlowSurfaceSolver solver(c.spec, c.flow);  // throws on bad topology before any output
-  coupling::FreeSurfaceState s;
-  if (!resume.empty()) {
-    s = coupling::read_checkpoint(resume);
-    SEGWAVE_REQUIRE(s.x == solver.stations(), resume << ": the checkpoint's stations differ from this case's grid");
-    out << "resumed from " << resume << " at t = " << s.time << " s, step " << s.step << "\n";
-  } else {
-    s.x = solver.stations();
-    for (double x : s.x) {
-      s.eta.push_back(c.amplitude * std::cos(c.wavenumber * x));
-      s.phi_s.push_back(0.0);
-    }
-  }
-  const double dt = c.dt > 0 ? c.dt : coupling::stable_time_step(s.x, c.parameters.gravity, c.speed, c.courant);
-  const long n_steps = static_cast<long>(std::ceil((c.end_time - 1e-12) / dt));
-  out << "stations " << s.x.size() << ", grid points " << solver.grid().linking().n_points() << ", dt " << dt
-      << " s, " << n_steps << " steps to t = " << c.end_time << " s\n";
+namespace {
 
-  fs::create_directories(dir);
-  const bool append = !resume.empty();
-  std::ofstream surf(dir / "free_surface.csv", append ? std::ios::app : std::ios::trunc);
-  std::ofstream hist(dir / "history.csv", append ? std::ios::app : std::ios::trunc);
-  std::ofstream forces(dir / "forces.csv", append ? std::ios::app : std::ios::trunc);
-  if (!append) {
-    write_csv_header(surf, "time,x,eta,phi_s");
-    write_csv_header(hist, "time,step,U,wave_height,energy,probe_eta");
-    write_csv_header(forces, "time,step,U,circulation,lift,drag,lift_coefficient,drag_coefficient");
+// `segwave run` on a free-surface case, in the shape of deal.II's step programs: setup
+// (solver, initial or resumed state, time step, output files), the steps with their
+// history and force lines, the outputs, and the summary.
+class FreeSurfaceRun {
+ public:
+  FreeSurfaceRun(const FreeSurfaceCase& c, fs::path dir, std::string resume, std::ostream& out, std::ostream& err)
+      : c_(c),
+        dir_(std::move(dir)),
+        resume_(std::move(resume)),
+        out_(out),
+        err_(err),
+        solver_(c.spec, c.flow),  // throws on bad topology before any output
+        rk_(solver_, c.parameters),
+        // Coefficients on U0 (the ramp starts from rest) and the chord: F / (rho U0^2 c / 2).
+        q_ref_(0.5 * std::max(c.speed * c.speed, 1e-300) * c.chord) {}
+
+  int run() {
+    setup();
+    while (state_.step < n_steps_ && step()) {
+      if (state_.step % c_.output_every == 0 || state_.step == n_steps_) output(state_);
+      if (state_.step % c_.checkpoint_every == 0) coupling::write_checkpoint(dir_ / "checkpoint.txt", state_);
+      progress();
+    }
+    err_ << "\n";
+    if (failure_.empty()) record(state_, rk_.flow_at(state_));
+    return finish();
   }
-  surf << std::setprecision(12);
-  hist << std::setprecision(12);
-  forces << std::setprecision(12);
-  // Coefficients on U0 (the ramp starts from rest) and the chord: F / (rho U0^2 c / 2).
-  const double q_ref = 0.5 * std::max(c.speed * c.speed, 1e-300) * c.chord;
+
+ private:
   struct ForceSample {
     double time, circulation, lift, drag;
   };
-  std::vector<ForceSample> force_history;
-  std::vector<postprocess::PvdEntry> pvd;
-  auto output = [&](const coupling::FreeSurfaceState& st) {
-    for (std::size_t j = 0; j < st.x.size(); ++j)
-      surf << st.time << ',' << st.x[j] << ',' << st.eta[j] << ',' << st.phi_s[j] << '\n';
-    const std::string stem = "grid_" + std::to_string(st.step);
-    postprocess::write_vtm(dir / "fields", stem, field_blocks(solver));
-    pvd.push_back({st.time, "fields/" + stem + ".vtm"});
-  };
-  coupling::FreeSurfaceIntegrator rk(solver, c.parameters);
-  std::vector<double> probe_t, probe_eta, energy;
-  coupling::PressureForces pressure;
-  auto history = [&](const coupling::FreeSurfaceState& st, const coupling::SurfaceFlow& f) {
-    const auto [lo, hi] = std::minmax_element(st.eta.begin(), st.eta.end());
-    energy.push_back(coupling::wave_energy(st, f.w, c.parameters.gravity));
-    hist << st.time << ',' << st.step << ',' << c.parameters.speed(st.time) << ',' << (*hi - *lo) << ','
-         << energy.back() << ',' << st.eta.front() << '\n';
-    probe_t.push_back(st.time);
-    probe_eta.push_back(st.eta.front());
-    if (const auto F = pressure.evaluate(st.time, f)) {
-      forces << st.time << ',' << st.step << ',' << c.parameters.speed(st.time) << ',' << f.circulation << ','
-             << F->lift << ',' << F->drag << ',' << F->lift / q_ref << ',' << F->drag / q_ref << '\n';
-      force_history.push_back({st.time, f.circulation, F->lift, F->drag});
-    }
-  };
-  if (!append) output(s);
-  std::string failure;
-  auto last_progress = clock::now();
-  const long first = s.step;
-  while (s.step < n_steps) {
-    try {
-      // The step's first stage solves at the state before the step: its history line.
-      const coupling::FreeSurfaceState before = s;
-      const coupling::StepFlows flows = rk.step(s, dt);
-      history(before, flows.start);
-    } catch (const NumericalError& e) {
-      failure = e.what();
-      break;
-    }
-    if (s.step % c.output_every == 0 || s.step == n_steps) output(s);
-    if (s.step % c.checkpoint_every == 0) coupling::write_checkpoint(dir / "checkpoint.txt", s);
-    const auto now = clock::now();
-    if (std::chrono::duration<double>(now - last_progress).count() > 1.0 || s.step == n_steps) {
-      const double el = std::chrono::duration<double>(now - t_start).count();
-      const double rate = static_cast<double>(s.step - first) / std::max(el, 1e-9);
-      const auto [lo, hi] = std::minmax_element(s.eta.begin(), s.eta.end());
-      err << "\rt = " << std::fixed << std::setprecision(3) << s.time << " s  step " << s.step << "/" << n_steps;
-      if (!force_history.empty())
-        err << "  Gamma " << std::setprecision(5) << force_history.back().circulation << "  CL "
-            << std::setprecision(4) << force_history.back().lift / q_ref;
-      err << "  wave height " << std::setprecision(5) << (*hi - *lo) << " m  " << std::setprecision(1) << rate
-          << " steps/s  left " << static_cast<double>(n_steps - s.step) / std::max(rate, 1e-9) << " s   "
-          << std::defaultfloat << std::flush;
-      last_progress = now;
-    }
-  }
-  err << "\n";
-  if (failure.empty()) history(s, rk.flow_at(s));
-  coupling::write_checkpoint(dir / "checkpoint.txt", s);
-  postprocess::write_pvd(dir / "grid.pvd", pvd);
-  surf.close();  // complete before the plot script reads them
-  hist.close();
-  forces.close();
-  SEGWAVE_REQUIRE(surf.good() && hist.good() && forces.good(),
-                  "error writing " << (dir / "free_surface.csv").string() << ", history.csv or forces.csv");
-  const double runtime = std::chrono::duration<double>(clock::now() - t_start).count();
 
-  nlohmann::json j;
-  j["case"] = c.file.string();
-  j["status"] = failure.empty() ? "completed" : "stopped";
-  if (!failure.empty()) j["failure"] = failure;
-  j["time"] = s.time;
-  j["steps"] = s.step;
-  j["dt"] = dt;
-  j["stations"] = s.x.size();
-  j["grid_points"] = solver.grid().linking().n_points();
-  j["unknowns"] = solver.n_unknowns();
-  j["wake_points"] = solver.n_wake_points();
-  j["runtime_seconds"] = runtime;
-  const auto& tm = solver.timing();
-  j["timing"] = {{"stages", tm.stages},
-                 {"grid_iterations", tm.grid_iterations},
-                 {"regenerate_seconds", tm.regenerate_seconds},
-                 {"assemble_factorise_seconds", tm.assemble_seconds},
-                 {"solve_seconds", tm.solve_seconds}};
-  if (energy.size() >= 2 && energy.front() > 0) {
-    double dev = 0.0;
-    for (double e : energy) dev = std::max(dev, std::abs(e / energy.front() - 1.0));
-    j["energy_relative_change"] = energy.back() / energy.front() - 1.0;
-    j["energy_max_relative_deviation"] = dev;
-  }
-  // Period of the probe (first station) from its downward zero crossings.
-  std::vector<double> crossings;
-  for (std::size_t k = 1; k < probe_t.size(); ++k)
-    if (probe_eta[k - 1] > 0 && probe_eta[k] <= 0)
-      crossings.push_back(probe_t[k - 1] + (probe_t[k] - probe_t[k - 1]) * probe_eta[k - 1] /
-                                               (probe_eta[k - 1] - probe_eta[k]));
-  if (crossings.size() >= 2) {
-    const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
-    j["probe_period"] = period;
-    if (c.linear_period > 0) {
-      j["linear_period"] = c.linear_period;
-      j["period_relative_error"] = period / c.linear_period - 1.0;
-    }
-  }
-  if (c.linear_amplitude > 0) {
-    // Downstream amplitude and wavelength: a least-squares sinusoid (with a mean level and
-    // a slope) over the window, its wavenumber the best within 0.7 to 1.3 k0
-    // (postprocess::fit_sinusoid; half the largest crest-to-trough height is biased high
-    // by any noise or modulation of the train).
-    const double k0 = c.parameters.gravity / (c.speed * c.speed);
-    j["linear_amplitude"] = c.linear_amplitude;
-    j["linear_wavelength"] = 2 * std::numbers::pi / k0;
-    std::vector<double> xs, es;
-    for (std::size_t a = 0; a < s.x.size(); ++a)
-      if (s.x[a] >= c.window_begin && s.x[a] <= c.window_end) xs.push_back(s.x[a]), es.push_back(s.eta[a]);
-    try {
-      const auto f = postprocess::fit_sinusoid(xs, es, 0.7 * k0, 1.3 * k0);
-      j["downstream_amplitude"] = f.amplitude;
-      j["amplitude_relative_difference"] = f.amplitude / c.linear_amplitude - 1.0;
-      j["wavelength"] = 2 * std::numbers::pi / f.wavenumber;
-      j["fit_rms_residual"] = f.rms_residual;
-    } catch (const Error&) {
-      // fewer than 8 stations in the window: no measurement
-    }
-  }
-  if (!force_history.empty()) {
-    // Final values and the means over the last quarter of the run (a steady state
-    // oscillates about them).
-    const auto& last = force_history.back();
-    j["circulation"] = last.circulation;
-    j["lift_coefficient"] = last.lift / q_ref;
-    j["drag_coefficient"] = last.drag / q_ref;
-    double sl = 0.0, sd = 0.0, sg = 0.0;
-    int n = 0;
-    for (const auto& fh : force_history)
-      if (fh.time >= 0.75 * s.time) sl += fh.lift, sd += fh.drag, sg += fh.circulation, ++n;
-    if (n > 0) {
-      j["last_quarter_mean"] = {{"circulation", sg / n}, {"lift_coefficient", sl / n / q_ref},
-                                {"drag_coefficient", sd / n / q_ref}, {"drag_per_rho", sd / n}};
-      if (c.linear_amplitude > 0)  // linear theory: R / rho = g A^2 / 4 (energy flux of the train)
-        j["linear_wave_resistance_per_rho"] = c.parameters.gravity * c.linear_amplitude * c.linear_amplitude / 4;
-    }
-    if (c.window_end > c.window_begin) {
-      // The wave resistance from the train's energy flux, R / rho = g A^2 / 4 (deep water,
-      // A = H / 2, H the mean crest-to-trough height in the window): a check of the
-      // pressure drag independent of the body's surface resolution.
-      std::vector<double> xs, es;
-      for (std::size_t a = 0; a < s.x.size(); ++a)
-        if (s.x[a] >= c.window_begin && s.x[a] <= c.window_end) xs.push_back(s.x[a]), es.push_back(s.eta[a]);
-      try {
-        const double lambda0 = 2 * std::numbers::pi * c.speed * c.speed / c.parameters.gravity;
-        const auto h = postprocess::train_height(xs, es, 0.2 * lambda0);
-        const double r = c.parameters.gravity * h.mean * h.mean / 16;
-        j["train"] = {{"mean_height", h.mean}, {"heights", h.n_heights}, {"wave_resistance_per_rho", r},
-                      {"wave_resistance_coefficient", r / q_ref}};
-      } catch (const Error&) {
-        // no train in the window yet
+  void setup() {
+    if (!resume_.empty()) {
+      state_ = coupling::read_checkpoint(resume_);
+      SEGWAVE_REQUIRE(state_.x == solver_.stations(),
+                      resume_ << ": the checkpoint's stations differ from this case's grid");
+      out_ << "resumed from " << resume_ << " at t = " << state_.time << " s, step " << state_.step << "\n";
+    } else {
+      state_.x = solver_.stations();
+      for (double x : state_.x) {
+        state_.eta.push_back(c_.amplitude * std::cos(c_.wavenumber * x));
+        state_.phi_s.push_back(0.0);
       }
     }
-    j["chord"] = c.chord;
+    dt_ = c_.dt > 0 ? c_.dt : coupling::stable_time_step(state_.x, c_.parameters.gravity, c_.speed, c_.courant);
+    n_steps_ = static_cast<long>(std::ceil((c_.end_time - 1e-12) / dt_));
+    first_step_ = state_.step;
+    out_ << "stations " << state_.x.size() << ", grid points " << solver_.grid().linking().n_points() << ", dt "
+         << dt_ << " s, " << n_steps_ << " steps to t = " << c_.end_time << " s\n";
+
+    fs::create_directories(dir_);
+    const bool append = !resume_.empty();
+    const auto mode = append ? std::ios::app : std::ios::trunc;
+    surface_.open(dir_ / "free_surface.csv", mode);
+    history_.open(dir_ / "history.csv", mode);
+    forces_.open(dir_ / "forces.csv", mode);
+    if (!append) {
+      surface_ << "time,x,eta,phi_s\n";
+      history_ << "time,step,U,wave_height,energy,probe_eta\n";
+      forces_ << "time,step,U,circulation,lift,drag,lift_coefficient,drag_coefficient\n";
+    }
+    for (std::ofstream* f : {&surface_, &history_, &forces_}) *f << std::setprecision(12);
+    if (!append) output(state_);
   }
-  if (!c.data_file.empty()) j["duncan"] = duncan_comparison(c, s, dir);
-  std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
-  const auto plot = postprocess::run_plot_script(
-      "plot_free_surface.py", {(dir / "free_surface.csv").string(), (dir / "free_surface.png").string(), "--title",
-                               c.file.stem().string() + ": free-surface profiles"});
-  out << plot.message << "\n";
-  if (!force_history.empty())
-    out << postprocess::run_plot_script("plot_forces.py",
-                                        {(dir / "forces.csv").string(), (dir / "forces.png").string()})
-               .message
-        << "\n";
-  if (fs::exists(dir / "duncan_profile.csv"))
-    out << postprocess::run_plot_script("plot_duncan.py", {(dir / "duncan_profile.csv").string(), c.data_file.string(),
-                                                           (dir / "duncan_comparison.png").string(),
-                                                           std::to_string(c.data_unit)})
-               .message
-        << "\n";
-  out << "wrote " << (dir / "summary.json").string()
-      << ", free_surface.csv, history.csv, forces.csv, grid.pvd, checkpoint.txt\n";
-  if (!failure.empty()) {
-    err << "segwave run: stopped: " << failure << "\nthe last good state is in " << (dir / "checkpoint.txt").string()
-        << "\n";
-    return 1;
+
+  // One time step and the history line of the state it started from (its first stage
+  // solves there). False on a numerical failure: the state stays the last good one.
+  bool step() {
+    try {
+      const coupling::FreeSurfaceState before = state_;
+      const coupling::StepFlows flows = rk_.step(state_, dt_);
+      record(before, flows.start);
+      return true;
+    } catch (const NumericalError& e) {
+      failure_ = e.what();
+      return false;
+    }
   }
-  return 0;
+
+  // The history line of a state and, with a body, its forces line.
+  void record(const coupling::FreeSurfaceState& st, const coupling::SurfaceFlow& f) {
+    const auto [lo, hi] = std::minmax_element(st.eta.begin(), st.eta.end());
+    const double U = c_.parameters.speed(st.time);
+    energy_.push_back(coupling::wave_energy(st, f.w, c_.parameters.gravity));
+    history_ << st.time << ',' << st.step << ',' << U << ',' << (*hi - *lo) << ',' << energy_.back() << ','
+             << st.eta.front() << '\n';
+    probe_t_.push_back(st.time);
+    probe_eta_.push_back(st.eta.front());
+    if (const auto F = pressure_.evaluate(st.time, f)) {
+      forces_ << st.time << ',' << st.step << ',' << U << ',' << f.circulation << ',' << F->lift << ',' << F->drag
+              << ',' << F->lift / q_ref_ << ',' << F->drag / q_ref_ << '\n';
+      force_history_.push_back({st.time, f.circulation, F->lift, F->drag});
+    }
+  }
+
+  // The profile and the fields (grid and phi of the last solve) of an output step.
+  void output(const coupling::FreeSurfaceState& st) {
+    for (std::size_t j = 0; j < st.x.size(); ++j)
+      surface_ << st.time << ',' << st.x[j] << ',' << st.eta[j] << ',' << st.phi_s[j] << '\n';
+    const std::string stem = "grid_" + std::to_string(st.step);
+    const std::vector<double>& phi = solver_.potential().phi;
+    postprocess::write_vtm(dir_ / "fields", stem,
+                           segment_blocks(solver_.grid().linking(), solver_.grid().coordinates(), "phi",
+                                          [&phi](int g) { return g >= 0 && !phi.empty() ? phi[g] : 0.0; }));
+    pvd_.push_back({st.time, "fields/" + stem + ".vtm"});
+  }
+
+  // The progress line on standard error, at most once a second and at the end.
+  void progress() {
+    const auto now = clock::now();
+    if (std::chrono::duration<double>(now - last_progress_).count() <= 1.0 && state_.step != n_steps_) return;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = static_cast<double>(state_.step - first_step_) / std::max(elapsed, 1e-9);
+    const auto [lo, hi] = std::minmax_element(state_.eta.begin(), state_.eta.end());
+    err_ << "\rt = " << std::fixed << std::setprecision(3) << state_.time << " s  step " << state_.step << "/"
+         << n_steps_;
+    if (!force_history_.empty())
+      err_ << "  Gamma " << std::setprecision(5) << force_history_.back().circulation << "  CL "
+           << std::setprecision(4) << force_history_.back().lift / q_ref_;
+    err_ << "  wave height " << std::setprecision(5) << (*hi - *lo) << " m  " << std::setprecision(1) << rate
+         << " steps/s  left " << static_cast<double>(n_steps_ - state_.step) / std::max(rate, 1e-9) << " s   "
+         << std::defaultfloat << std::flush;
+    last_progress_ = now;
+  }
+
+  nlohmann::json summary(double runtime) const {
+    const coupling::FreeSurfaceState& s = state_;
+    nlohmann::json j;
+    j["case"] = c_.file.string();
+    j["status"] = failure_.empty() ? "completed" : "stopped";
+    if (!failure_.empty()) j["failure"] = failure_;
+    j["time"] = s.time;
+    j["steps"] = s.step;
+    j["dt"] = dt_;
+    j["stations"] = s.x.size();
+    j["grid_points"] = solver_.grid().linking().n_points();
+    j["unknowns"] = solver_.n_unknowns();
+    j["wake_points"] = solver_.n_wake_points();
+    j["runtime_seconds"] = runtime;
+    const auto& tm = solver_.timing();
+    j["timing"] = {{"stages", tm.stages},
+                   {"grid_iterations", tm.grid_iterations},
+                   {"regenerate_seconds", tm.regenerate_seconds},
+                   {"assemble_factorise_seconds", tm.assemble_seconds},
+                   {"solve_seconds", tm.solve_seconds}};
+    if (energy_.size() >= 2 && energy_.front() > 0) {
+      double dev = 0.0;
+      for (double e : energy_) dev = std::max(dev, std::abs(e / energy_.front() - 1.0));
+      j["energy_relative_change"] = energy_.back() / energy_.front() - 1.0;
+      j["energy_max_relative_deviation"] = dev;
+    }
+    j.update(postprocess::standing_wave_summary(probe_t_, probe_eta_, c_.linear_period));
+    const postprocess::Profile profile{s.x, s.eta};
+    const postprocess::Profile in_window = postprocess::window(profile, c_.window_begin, c_.window_end);
+    const double g = c_.parameters.gravity;
+    if (c_.linear_amplitude > 0) j.update(postprocess::cylinder_summary(in_window, g, c_.speed, c_.linear_amplitude));
+    if (!force_history_.empty()) {
+      // Final values and the means over the last quarter of the run (a steady state
+      // oscillates about them).
+      const auto& last = force_history_.back();
+      j["circulation"] = last.circulation;
+      j["lift_coefficient"] = last.lift / q_ref_;
+      j["drag_coefficient"] = last.drag / q_ref_;
+      double sl = 0.0, sd = 0.0, sg = 0.0;
+      int n = 0;
+      for (const auto& fh : force_history_)
+        if (fh.time >= 0.75 * s.time) sl += fh.lift, sd += fh.drag, sg += fh.circulation, ++n;
+      if (n > 0) {
+        j["last_quarter_mean"] = {{"circulation", sg / n}, {"lift_coefficient", sl / n / q_ref_},
+                                  {"drag_coefficient", sd / n / q_ref_}, {"drag_per_rho", sd / n}};
+        if (c_.linear_amplitude > 0)  // linear theory: R / rho = g A^2 / 4 (energy flux of the train)
+          j["linear_wave_resistance_per_rho"] = g * c_.linear_amplitude * c_.linear_amplitude / 4;
+      }
+      if (c_.window_end > c_.window_begin) {
+        const nlohmann::json train = postprocess::train_summary(in_window, g, c_.speed, q_ref_);
+        if (!train.is_null()) j["train"] = train;
+      }
+      j["chord"] = c_.chord;
+    }
+    if (!c_.data_file.empty())
+      j["duncan"] = postprocess::duncan_summary(profile, in_window, c_.data_file, c_.data_unit, dir_);
+    return j;
+  }
+
+  // Completes the outputs, writes the summary and the pictures; the exit status.
+  int finish() {
+    coupling::write_checkpoint(dir_ / "checkpoint.txt", state_);
+    postprocess::write_pvd(dir_ / "grid.pvd", pvd_);
+    surface_.close();  // complete before the plot script reads them
+    history_.close();
+    forces_.close();
+    SEGWAVE_REQUIRE(surface_.good() && history_.good() && forces_.good(),
+                    "error writing " << (dir_ / "free_surface.csv").string() << ", history.csv or forces.csv");
+    const double runtime = std::chrono::duration<double>(clock::now() - start_).count();
+    std::ofstream(dir_ / "summary.json") << summary(runtime).dump(2) << "\n";
+    plots();
+    out_ << "wrote " << (dir_ / "summary.json").string()
+         << ", free_surface.csv, history.csv, forces.csv, grid.pvd, checkpoint.txt\n";
+    if (!failure_.empty()) {
+      err_ << "segwave run: stopped: " << failure_ << "\nthe last good state is in "
+           << (dir_ / "checkpoint.txt").string() << "\n";
+      return 1;
+    }
+    return 0;
+  }
+
+  void plots() {
+    const auto plot = postprocess::run_plot_script(
+        "plot_free_surface.py", {(dir_ / "free_surface.csv").string(), (dir_ / "free_surface.png").string(),
+                                 "--title", c_.file.stem().string() + ": free-surface profiles"});
+    out_ << plot.message << "\n";
+    if (!force_history_.empty())
+      out_ << postprocess::run_plot_script("plot_forces.py",
+                                           {(dir_ / "forces.csv").string(), (dir_ / "forces.png").string()})
+                  .message
+           << "\n";
+    if (fs::exists(dir_ / "duncan_profile.csv"))
+      out_ << postprocess::run_plot_script("plot_duncan.py",
+                                           {(dir_ / "duncan_profile.csv").string(), c_.data_file.string(),
+                                            (dir_ / "duncan_comparison.png").string(), std::to_string(c_.data_unit)})
+                  .message
+           << "\n";
+  }
+
+  using clock = std::chrono::steady_clock;
+  const FreeSurfaceCase& c_;
+  const fs::path dir_;
+  const std::string resume_;
+  std::ostream& out_;
+  std::ostream& err_;
+  const clock::time_point start_ = clock::now();
+  clock::time_point last_progress_ = start_;
+  coupling::FlowSurfaceSolver solver_;
+  coupling::FreeSurfaceIntegrator rk_;
+  coupling::PressureForces pressure_;
+  coupling::FreeSurfaceState state_;
+  double dt_ = 0.0;
+  long n_steps_ = 0, first_step_ = 0;
+  const double q_ref_;
+  std::ofstream surface_, history_, forces_;
+  std::vector<postprocess::PvdEntry> pvd_;
+  std::vector<ForceSample> force_history_;
+  std::vector<double> probe_t_, probe_eta_, energy_;
+  std::string failure_;
+};
+
+}  // namespace
+
+int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const std::string& resume,
+                          std::ostream& out, std::ostream& err) {
+  return FreeSurfaceRun(c, dir, resume, out, err).run();
 }
 
 }  // namespace segwave::app

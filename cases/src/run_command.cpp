@@ -1,10 +1,11 @@
-// segwave run: steady potential flow past a body on an O-grid (docs/flow.md).
+// segwave run: steady potential flow past a body on an O-grid or any segmented grid (docs/flow.md).
 #include "run_command.hpp"
 
 #include "free_surface_case.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <array>
 #include <complex>
 #include <filesystem>
 #include <fstream>
@@ -17,13 +18,14 @@
 #include <toml++/toml.h>
 
 #include "grid_input.hpp"
+#include "segment_blocks.hpp"
 #include "segwave/flow/ogrid.hpp"
 #include "segwave/flow/steady.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/curve.hpp"
 #include "segwave/grid/elliptic.hpp"
 #include "segwave/core/error.hpp"
-#include "segwave/postprocess/vtk_fields.hpp"
+#include "segwave/postprocess/vtk.hpp"
 
 namespace segwave::app {
 namespace {
@@ -339,149 +341,197 @@ void check_against_grid(const FlowCase& c, const grid::GridSpec& spec, const std
   if (!problems.empty()) throw InputError(source, problems);
 }
 
-int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
+// `segwave run` on a steady case, in the shape of deal.II's step programs: setup (the case,
+// the grid, the flow problem), solve, output (summary, body surface, fields).
+class SteadyRun {
+ public:
+  SteadyRun(const RunOptions& opt, std::ostream& out) : opt_(opt), out_(out), c_(read_case(opt.input)) {}
+
+  int run() {
+    setup();
+    solve();
+    output();
+    return 0;
+  }
+
+ private:
   using clock = std::chrono::steady_clock;
-  const FlowCase c = read_case(opt.input);
-  const auto t0 = clock::now();
-  const bool general = !c.grid_file.empty();
-  flow::OGrid og;  // the grid (an O-grid, or any segmented grid in general mode)
-  double chord = c.chord;
-  Point centre = c.vortex_centre;
-  if (general) {
-    og.spec = read_grid_input(c.grid_file);
-    check_against_grid(c, og.spec, opt.input);
-    og.linking = grid::Linking::build(og.spec);
-    og.xy = grid::initial_coordinates(og.spec, og.linking);
-    grid::EllipticGenerator gen(og.linking);
+
+  void setup() {
+    const auto t0 = clock::now();
+    chord_ = c_.chord;
+    centre_ = c_.vortex_centre;
+    if (general()) general_grid();
+    else o_grid();
+    grid_seconds_ = std::chrono::duration<double>(clock::now() - t0).count();
+    flow::SteadyCase& sc = problem_;
+    sc.U = c_.U;
+    sc.conditions = flow::BoundaryConditions(og_.linking.n_segments());
+    for (const auto& e : c_.boundaries) sc.conditions[e.side] = e.bc;
+    if (c_.has_body) {
+      sc.body.sides = {c_.body};
+      sc.body.sides.insert(sc.body.sides.end(), c_.body_more.begin(), c_.body_more.end());
+    }
+    if (c_.has_cut) {
+      sc.body.cut = {c_.cut};
+      sc.body.cut.insert(sc.body.cut.end(), c_.cut_more.begin(), c_.cut_more.end());
+    }
+    sc.body.kutta = c_.kutta && c_.has_cut;
+    sc.body.sharp_trailing_edge = general() ? c_.sharp : c_.section != "circle";
+    sc.circulation = c_.circulation;
+    sc.vortex_centre = centre_;
+    sc.chord = chord_;
+  }
+
+  bool general() const { return !c_.grid_file.empty(); }
+
+  // A segmented grid from a grid input (TOML case or INMESH deck), generated.
+  void general_grid() {
+    og_.spec = read_grid_input(c_.grid_file);
+    check_against_grid(c_, og_.spec, opt_.input);
+    og_.linking = grid::Linking::build(og_.spec);
+    og_.xy = grid::initial_coordinates(og_.spec, og_.linking);
+    grid::EllipticGenerator gen(og_.linking);
     grid::GenerationOptions go;
-    og.generation = gen.generate(grid::control_functions(og.spec, og.linking, og.xy), og.xy, go);
-    SEGWAVE_REQUIRE(og.generation.converged, c.grid_file << ": grid generation did not converge in "
-                                                          << og.generation.iterations << " iterations");
-    out << "grid " << c.grid_file << ": " << og.linking.n_segments() << " segments, " << og.linking.n_points()
-        << " points, generated in " << og.generation.iterations << " iterations\n";
-  } else {
-    // Body points from the trailing edge, counter-clockwise at zero incidence; chord, centre.
+    og_.generation = gen.generate(grid::control_functions(og_.spec, og_.linking, og_.xy), og_.xy, go);
+    SEGWAVE_REQUIRE(og_.generation.converged, c_.grid_file << ": grid generation did not converge in "
+                                                            << og_.generation.iterations << " iterations");
+    out_ << "grid " << c_.grid_file << ": " << og_.linking.n_segments() << " segments, " << og_.linking.n_points()
+         << " points, generated in " << og_.generation.iterations << " iterations\n";
+  }
+
+  // The O-grid about the case's section: body points from the trailing edge,
+  // counter-clockwise at zero incidence; its chord and centre.
+  void o_grid() {
     std::vector<Point> body;
-    const double alpha = c.alpha_deg * pi / 180.0;
-    if (c.section == "naca") {
-      const grid::Curve curve = grid::make_naca(c.digits, true, {c.chord, c.alpha_deg, {0.0, 0.0}});
-      for (int k = 0; k < c.points; ++k) body.push_back(curve.point_at_parameter(static_cast<double>(k) / c.points));
-      centre = {0.5 * c.chord * std::cos(alpha), -0.5 * c.chord * std::sin(alpha)};
-    } else if (c.section == "circle") {
-      for (int k = 0; k < c.points; ++k)
-        body.push_back({c.radius * std::cos(2 * pi * k / c.points), c.radius * std::sin(2 * pi * k / c.points)});
-      chord = 2 * c.radius;
-      centre = {0.0, 0.0};
+    const double alpha = c_.alpha_deg * pi / 180.0;
+    if (c_.section == "naca") {
+      const grid::Curve curve =
+          grid::make_naca(c_.digits, true, {c_.chord, c_.alpha_deg, {0.0, 0.0}});
+      for (int k = 0; k < c_.points; ++k)
+        body.push_back(curve.point_at_parameter(static_cast<double>(k) / c_.points));
+      centre_ = {0.5 * c_.chord * std::cos(alpha), -0.5 * c_.chord * std::sin(alpha)};
+    } else if (c_.section == "circle") {
+      for (int k = 0; k < c_.points; ++k)
+        body.push_back({c_.radius * std::cos(2 * pi * k / c_.points), c_.radius * std::sin(2 * pi * k / c_.points)});
+      chord_ = 2 * c_.radius;
+      centre_ = {0.0, 0.0};
     } else {
-      const grid::ConformalSection sec{{-c.eps, c.delta}, 1.0, c.section == "joukowski" ? 0.0 : c.tau_deg * pi / 180.0};
-      const double native = flow::conformal_chord(sec), scale = c.chord / native;
+      const grid::ConformalSection sec{{-c_.eps, c_.delta}, 1.0,
+                                       c_.section == "joukowski" ? 0.0 : c_.tau_deg * pi / 180.0};
+      const double native = flow::conformal_chord(sec), scale = c_.chord / native;
       const std::complex<double> rot = std::polar(scale, -alpha);
-      for (int k = 0; k < c.points; ++k) {
-        const std::complex<double> z = rot * sec.map(sec.circle_point(static_cast<double>(k) / c.points));
+      for (int k = 0; k < c_.points; ++k) {
+        const std::complex<double> z = rot * sec.map(sec.circle_point(static_cast<double>(k) / c_.points));
         body.push_back({z.real(), z.imag()});
       }
       const std::complex<double> mid = rot * 0.5 * (sec.map(sec.circle_point(0.0)) + sec.map(sec.circle_point(0.5)));
-      centre = {mid.real(), mid.imag()};
+      centre_ = {mid.real(), mid.imag()};
     }
-    if (c.vortex_centre_given) centre = c.vortex_centre;
-    og = flow::make_o_grid(body, centre, c.far_radius * chord, c.radial_points, true, c.generated_ratio);
-    out << "O-grid: " << og.linking.n_points() << " points (" << c.points << " x " << c.radial_points << "), "
-        << og.generated_rings << " rings from the elliptic generator (" << og.generation.iterations
-        << " iterations)\n";
+    if (c_.vortex_centre_given) centre_ = c_.vortex_centre;
+    og_ = flow::make_o_grid(body, centre_, c_.far_radius * chord_, c_.radial_points, true, c_.generated_ratio);
+    out_ << "O-grid: " << og_.linking.n_points() << " points (" << c_.points << " x " << c_.radial_points << "), "
+         << og_.generated_rings << " rings from the elliptic generator (" << og_.generation.iterations
+         << " iterations)\n";
   }
-  const auto t1 = clock::now();
-  flow::SteadyCase sc;
-  sc.U = c.U;
-  sc.conditions = flow::BoundaryConditions(og.linking.n_segments());
-  for (const auto& e : c.boundaries) sc.conditions[e.side] = e.bc;
-  if (c.has_body) {
-    sc.body.sides = {c.body};
-    sc.body.sides.insert(sc.body.sides.end(), c.body_more.begin(), c.body_more.end());
-  }
-  if (c.has_cut) {
-    sc.body.cut = {c.cut};
-    sc.body.cut.insert(sc.body.cut.end(), c.cut_more.begin(), c.cut_more.end());
-  }
-  sc.body.kutta = c.kutta && c.has_cut;
-  sc.body.sharp_trailing_edge = general ? c.sharp : c.section != "circle";
-  sc.circulation = c.circulation;
-  sc.vortex_centre = centre;
-  sc.chord = chord;
-  const auto t2 = clock::now();
-  flow::SteadySolver solver(og.linking, sc);  // topology and symbolic analysis
-  const auto t3 = clock::now();
-  const flow::SteadyResult r = solver.solve(og.xy);
-  out << std::setprecision(6) << "lift coefficient " << r.lift_coefficient << " (Kutta-Joukowski "
-      << r.kutta_joukowski_lift << "), drag coefficient " << r.drag_coefficient << ", circulation " << r.circulation
-      << "\nunknowns " << r.unknowns << ", assembly+factorisation " << r.assemble_seconds << " s, solve "
-      << r.solve_seconds << " s\n";
 
-  const fs::path dir(opt.out);
-  fs::create_directories(dir);
-  nlohmann::json j;
-  j["input"] = opt.input;
-  j["lift_coefficient"] = r.lift_coefficient;
-  j["drag_coefficient"] = r.drag_coefficient;
-  j["kutta_joukowski_lift_coefficient"] = r.kutta_joukowski_lift;
-  j["circulation"] = r.circulation;
-  j["surface_circulation"] = r.surface_circulation;
-  j["wake_jump"] = r.jump;
-  j["unknowns"] = r.unknowns;
-  j["points"] = og.linking.n_points();
-  j["segments"] = og.linking.n_segments();
-  if (!general) {
-    j["body_points"] = c.points;
-    j["radial_points"] = c.radial_points;
-    j["generated_rings"] = og.generated_rings;
-    j["far_radius_chords"] = c.far_radius;
+  void solve() {
+    const auto t0 = clock::now();
+    solver_ = std::make_unique<flow::SteadySolver>(og_.linking, problem_);  // topology and symbolic analysis
+    symbolic_seconds_ = std::chrono::duration<double>(clock::now() - t0).count();
+    result_ = solver_->solve(og_.xy);
+    const flow::SteadyResult& r = result_;
+    out_ << std::setprecision(6) << "lift coefficient " << r.lift_coefficient << " (Kutta-Joukowski "
+         << r.kutta_joukowski_lift << "), drag coefficient " << r.drag_coefficient << ", circulation "
+         << r.circulation << "\nunknowns " << r.unknowns << ", assembly+factorisation " << r.assemble_seconds
+         << " s, solve " << r.solve_seconds << " s\n";
   }
-  j["chord"] = chord;
-  if (!general) j["alpha_deg"] = c.alpha_deg;
-  j["speed"] = c.U;
-  j["grid_seconds"] = std::chrono::duration<double>(t1 - t0).count();
-  j["symbolic_seconds"] = std::chrono::duration<double>(t3 - t2).count();
-  j["assemble_seconds"] = r.assemble_seconds;
-  j["solve_seconds"] = r.solve_seconds;
-  std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
-  if (c.has_body) {
-    std::ofstream csv(dir / "surface.csv");
-    csv << "x,y,s,cp,vt\n" << std::setprecision(10);
-    for (std::size_t k = 0; k < r.surface.points.size(); ++k)
-      csv << r.surface.x[k] << ',' << r.surface.y[k] << ',' << r.surface.s[k] << ',' << r.surface.cp[k] << ','
-          << r.surface.vt[k] << '\n';
-    SEGWAVE_REQUIRE(csv.good(), "error writing " << (dir / "surface.csv").string());
-  }
-  if (!opt.no_vtk) {
-    const grid::Linking& L = og.linking;
-    std::vector<postprocess::FieldBlock> blocks;
-    for (int s = 0; s < L.n_segments(); ++s) {
-      postprocess::FieldBlock b;
-      b.name = "segment " + std::to_string(s + 1);
-      b.ni = L.il(s), b.nj = L.jl(s);
-      auto& phi = b.scalars["phi"];
-      auto& cp = b.scalars["cp"];
-      auto& vel = b.vectors["velocity"];
-      grid::segment_coordinates(L, og.xy, s, b.x, b.y);  // ghost corners completed as parallelograms
-      for (int jj = 0; jj < b.nj; ++jj)
-        for (int ii = 0; ii < b.ni; ++ii) {
-          int li = ii, lj = jj;
-          if (L.global(s, li, lj) < 0) {  // ghost corner (irregular junction): the inner corner's values
-            li = ii == 0 ? 1 : ii - 1;
-            lj = jj == 0 ? 1 : jj - 1;
-          }
-          const int g = L.global(s, li, lj);
-          phi.push_back(flow::local_value(solver.laplace(), r.potential, {s, li, lj}));
-          cp.push_back(r.cp[g]);
-          vel[0].push_back(r.velocity.x[g]), vel[1].push_back(r.velocity.y[g]);
-        }
-      blocks.push_back(std::move(b));
+
+  nlohmann::json summary() const {
+    const flow::SteadyResult& r = result_;
+    nlohmann::json j;
+    j["input"] = opt_.input;
+    j["lift_coefficient"] = r.lift_coefficient;
+    j["drag_coefficient"] = r.drag_coefficient;
+    j["kutta_joukowski_lift_coefficient"] = r.kutta_joukowski_lift;
+    j["circulation"] = r.circulation;
+    j["surface_circulation"] = r.surface_circulation;
+    j["wake_jump"] = r.jump;
+    j["unknowns"] = r.unknowns;
+    j["points"] = og_.linking.n_points();
+    j["segments"] = og_.linking.n_segments();
+    if (!general()) {
+      j["body_points"] = c_.points;
+      j["radial_points"] = c_.radial_points;
+      j["generated_rings"] = og_.generated_rings;
+      j["far_radius_chords"] = c_.far_radius;
     }
-    postprocess::write_field_vtm(dir, "flow", blocks);
+    j["chord"] = chord_;
+    if (!general()) j["alpha_deg"] = c_.alpha_deg;
+    j["speed"] = c_.U;
+    j["grid_seconds"] = grid_seconds_;
+    j["symbolic_seconds"] = symbolic_seconds_;
+    j["assemble_seconds"] = r.assemble_seconds;
+    j["solve_seconds"] = r.solve_seconds;
+    return j;
   }
-  out << "wrote " << (dir / "summary.json").string() << (c.has_body ? ", " + (dir / "surface.csv").string() : "")
-      << (opt.no_vtk ? "" : ", " + (dir / "flow.vtm").string()) << "\n";
-  return 0;
-}
+
+  void output() {
+    const fs::path dir(opt_.out);
+    fs::create_directories(dir);
+    std::ofstream(dir / "summary.json") << summary().dump(2) << "\n";
+    const flow::SteadyResult& r = result_;
+    if (c_.has_body) {
+      std::ofstream csv(dir / "surface.csv");
+      csv << "x,y,s,cp,vt\n" << std::setprecision(10);
+      for (std::size_t k = 0; k < r.surface.points.size(); ++k)
+        csv << r.surface.x[k] << ',' << r.surface.y[k] << ',' << r.surface.s[k] << ',' << r.surface.cp[k] << ','
+            << r.surface.vt[k] << '\n';
+      SEGWAVE_REQUIRE(csv.good(), "error writing " << (dir / "surface.csv").string());
+    }
+    if (!opt_.no_vtk) postprocess::write_vtm(dir, "flow", field_blocks());
+    out_ << "wrote " << (dir / "summary.json").string() << (c_.has_body ? ", " + (dir / "surface.csv").string() : "")
+         << (opt_.no_vtk ? "" : ", " + (dir / "flow.vtm").string()) << "\n";
+  }
+
+  // The segments with phi (as each segment sees it across the cut), cp and the velocity; a
+  // ghost corner (irregular junction) shows its inner corner's values.
+  std::vector<postprocess::StructuredBlock> field_blocks() const {
+    const grid::Linking& L = og_.linking;
+    const flow::SteadyResult& r = result_;
+    auto seen = [&L](grid::LocalPoint p) {
+      if (L.global(p.segment, p.i, p.j) < 0) {
+        p.i = p.i == 0 ? 1 : p.i - 1;
+        p.j = p.j == 0 ? 1 : p.j - 1;
+      }
+      return p;
+    };
+    auto global = [&](const grid::LocalPoint& p) {
+      const grid::LocalPoint q = seen(p);
+      return L.global(q.segment, q.i, q.j);
+    };
+    std::vector<postprocess::StructuredBlock> blocks = segment_blocks(L, og_.xy);
+    add_point_scalar(blocks, L, "phi",
+                     [&](const grid::LocalPoint& p) { return flow::local_value(solver_->laplace(), r.potential, seen(p)); });
+    add_point_scalar(blocks, L, "cp", [&](const grid::LocalPoint& p) { return r.cp[global(p)]; });
+    add_point_vector(blocks, L, "velocity", [&](const grid::LocalPoint& p) {
+      const int g = global(p);
+      return std::array<double, 2>{r.velocity.x[g], r.velocity.y[g]};
+    });
+    return blocks;
+  }
+
+  const RunOptions& opt_;
+  std::ostream& out_;
+  const FlowCase c_;
+  flow::OGrid og_;  // the grid (an O-grid, or any segmented grid in general mode)
+  double chord_ = 1.0;
+  Point centre_{0.0, 0.0};
+  flow::SteadyCase problem_;
+  std::unique_ptr<flow::SteadySolver> solver_;
+  flow::SteadyResult result_;
+  double grid_seconds_ = 0.0, symbolic_seconds_ = 0.0;
+};
 
 }  // namespace
 
@@ -503,7 +553,8 @@ Subcommand add_run_command(CLI::App& parent) {
             // Cases with a [free_surface] table are time-dependent (docs/free_surface.md).
             if (is_free_surface_case(opt->input))
               return run_free_surface_case(read_free_surface_case(opt->input), opt->out, opt->resume, out, err);
-            return run_flow(*opt, out, err);
+            (void)err;
+            return SteadyRun(*opt, out).run();
           }};
 }
 

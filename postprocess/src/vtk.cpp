@@ -32,6 +32,13 @@ void write_vts(const std::filesystem::path& file, const StructuredBlock& b) {
     for (double v : values) out << v << '\n';
     out << "        </DataArray>\n";
   }
+  for (const auto& [name, v] : b.point_vectors) {
+    SEGWAVE_REQUIRE(v[0].size() == n && v[1].size() == n, "block " << b.name << ": vector " << name << " has "
+                                                                     << v[0].size() << " values for " << n << " points");
+    out << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < n; ++k) out << v[0][k] << ' ' << v[1][k] << " 0\n";
+    out << "        </DataArray>\n";
+  }
   out << "      </PointData>\n      <Points>\n"
       << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t k = 0; k < n; ++k) out << b.x[k] << ' ' << b.y[k] << ' ' << (b.z.empty() ? 0.0 : b.z[k]) << '\n';

@@ -1,6 +1,8 @@
 #pragma once
 /// VTK XML writers for ParaView (ASCII, no VTK library needed): one StructuredGrid
-/// (.vts) per segment, gathered in a MultiBlock (.vtm); a .pvd collection for time series.
+/// (.vts) per segment, gathered in a MultiBlock (.vtm), with scalar and 2D vector point
+/// fields; a .pvd collection for time series.
+#include <array>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -15,6 +17,8 @@ struct StructuredBlock {
   int nj = 0;
   std::vector<double> x, y, z;  ///< z may be empty (2D grids)
   std::map<std::string, std::vector<double>> point_scalars;
+  /// 2D vectors (x and y components), written with three components (z = 0).
+  std::map<std::string, std::array<std::vector<double>, 2>> point_vectors;
 };
 
 /// Writes `<dir>/<stem>_<k>.vts` for every block and `<dir>/<stem>.vtm` pointing at them.

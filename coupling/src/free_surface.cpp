@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "segwave/core/differences.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::coupling {
@@ -45,17 +46,10 @@ std::vector<double> derivative(const std::vector<double>& x, const std::vector<d
   const std::size_t n = x.size();
   SEGWAVE_REQUIRE(n >= 3 && f.size() == n, "derivative: need at least 3 stations and one value per station");
   std::vector<double> d(n);
-  for (std::size_t j = 1; j + 1 < n; ++j) {
-    const double h0 = x[j] - x[j - 1], h1 = x[j + 1] - x[j];
-    d[j] = (-h1 * h1 * f[j - 1] + (h1 * h1 - h0 * h0) * f[j] + h0 * h0 * f[j + 1]) / (h0 * h1 * (h0 + h1));
-  }
-  auto one_sided = [&](std::size_t a, std::size_t b, std::size_t c) {
-    // second-order derivative at x[a] from x[a], x[b], x[c]
-    const double h1 = x[b] - x[a], h2 = x[c] - x[a];
-    return (-(h1 + h2) / (h1 * h2)) * f[a] + (h2 / (h1 * (h2 - h1))) * f[b] - (h1 / (h2 * (h2 - h1))) * f[c];
-  };
-  d[0] = one_sided(0, 1, 2);
-  d[n - 1] = one_sided(n - 1, n - 2, n - 3);
+  for (std::size_t j = 1; j + 1 < n; ++j)
+    d[j] = derivative_middle(x[j] - x[j - 1], x[j + 1] - x[j], f[j - 1], f[j], f[j + 1]);
+  d[0] = derivative_end(x[1] - x[0], x[2] - x[0], f[0], f[1], f[2]);
+  d[n - 1] = derivative_end(x[n - 2] - x[n - 1], x[n - 3] - x[n - 1], f[n - 1], f[n - 2], f[n - 3]);
   return d;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "segwave/core/differences.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::flow {
@@ -11,31 +12,6 @@ namespace segwave::flow {
 using grid::Coordinates;
 using grid::Linking;
 using grid::Side;
-
-namespace {
-
-int depth_from(const Linking& L, int s, Side side, int i, int j) {
-  switch (side) {
-    case Side::East: return L.il(s) - 1 - i;
-    case Side::West: return i;
-    case Side::North: return L.jl(s) - 1 - j;
-    default: return j;
-  }
-}
-int along(Side side, int i, int j) { return (side == Side::East || side == Side::West) ? j : i; }
-
-// Derivative at the middle / first / last of three points at abscissae (t0, t1, t2).
-double d_mid(double h1, double h2, double f0, double f1, double f2) {
-  return -h2 / (h1 * (h1 + h2)) * f0 + (h2 - h1) / (h1 * h2) * f1 + h1 / (h2 * (h1 + h2)) * f2;
-}
-double d_first(double h1, double h2, double f0, double f1, double f2) {
-  return -(2 * h1 + h2) / (h1 * (h1 + h2)) * f0 + (h1 + h2) / (h1 * h2) * f1 - h1 / (h2 * (h1 + h2)) * f2;
-}
-double d_last(double h1, double h2, double f0, double f1, double f2) {  // at t2
-  return h2 / (h1 * (h1 + h2)) * f0 - (h1 + h2) / (h1 * h2) * f1 + (2 * h2 + h1) / (h2 * (h1 + h2)) * f2;
-}
-
-}  // namespace
 
 double local_value(const LaplaceSolver& solver, const Potential& potential, const grid::LocalPoint& p) {
   const Linking& L = solver.linking();
@@ -45,8 +21,9 @@ double local_value(const LaplaceSolver& solver, const Potential& potential, cons
   for (std::size_t c = 0; c < solver.cuts().size() && c < jumps.size(); ++c) {
     const grid::SideRef& cut = solver.cuts()[c];
     if (cut.segment != s || jumps[c].empty()) continue;
-    if (depth_from(L, s, cut.side, i, j) <= 1) {
-      v += jumps[c][along(cut.side, i, j)];
+    const grid::SidePosition at = grid::side_position(L.il(s), L.jl(s), cut.side, i, j);
+    if (at.depth <= 1) {
+      v += jumps[c][at.k];
       break;  // a local point is shifted once (chained cuts share end points, with equal jumps)
     }
   }
@@ -147,13 +124,14 @@ BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, con
   const bool periodic = b.closed && !sharp_edge;
   const double jump_end = b.phi[N] - b.phi[0];  // the cut's jump at point 0 (0 without a cut)
   auto deriv = [&](const std::vector<double>& f, int k, double f_jump) {
-    if (k > 0 && k < N) return d_mid(b.s[k] - b.s[k - 1], b.s[k + 1] - b.s[k], f[k - 1], f[k], f[k + 1]);
+    if (k > 0 && k < N)
+      return derivative_middle(b.s[k] - b.s[k - 1], b.s[k + 1] - b.s[k], f[k - 1], f[k], f[k + 1]);
     if (periodic) {  // neighbours across the closing point
       const double h1 = b.s[N] - b.s[N - 1], h2 = b.s[1] - b.s[0];
-      return d_mid(h1, h2, f[N - 1] - f_jump, f[0], f[1]);
+      return derivative_middle(h1, h2, f[N - 1] - f_jump, f[0], f[1]);
     }
-    if (k == 0) return d_first(b.s[1] - b.s[0], b.s[2] - b.s[1], f[0], f[1], f[2]);
-    return d_last(b.s[N - 1] - b.s[N - 2], b.s[N] - b.s[N - 1], f[N - 2], f[N - 1], f[N]);
+    if (k == 0) return derivative_end(b.s[1] - b.s[0], b.s[2] - b.s[0], f[0], f[1], f[2]);
+    return derivative_end(b.s[N - 1] - b.s[N], b.s[N - 2] - b.s[N], f[N], f[N - 1], f[N - 2]);
   };
   for (int k = 0; k <= N; ++k) {
     double tx = deriv(b.x, k, 0.0), ty = deriv(b.y, k, 0.0);

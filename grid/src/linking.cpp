@@ -20,6 +20,16 @@ LocalPoint side_local(int segment, int il, int jl, Side side, int k, int depth) 
   return {};
 }
 
+SidePosition side_position(int il, int jl, Side side, int i, int j) {
+  switch (side) {
+    case Side::East: return {j, il - 1 - i};
+    case Side::West: return {j, i};
+    case Side::North: return {i, jl - 1 - j};
+    case Side::South: return {i, j};
+  }
+  return {};
+}
+
 namespace {
 
 // Segment corners and the (side, end) pairs that meet there; end 0 is k = 0, end 1 is k = n-1.

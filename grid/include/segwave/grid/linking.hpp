@@ -130,4 +130,12 @@ class Linking {
 /// Local (i, j) of point k along a side at a depth (0 = on the side, 1 = first interior line).
 LocalPoint side_local(int segment, int il, int jl, Side side, int k, int depth);
 
+/// The inverse of side_local: where local point (i, j) of an il x jl segment lies seen from
+/// a side, k along it (normal order) and its depth (0 on the side).
+struct SidePosition {
+  int k = 0;
+  int depth = 0;
+};
+SidePosition side_position(int il, int jl, Side side, int i, int j);
+
 }  // namespace segwave::grid

@@ -70,12 +70,12 @@ TEST(Curves, Naca0012LengthAgainstIndependentIntegration) {
     return std::hypot(dx, dyt);  // the sign of y does not change |P'|
   };
   const double reference = integrate(speed, 0.0, pi, 64) + integrate(speed, pi, 2 * pi, 64);
-  const Curve c = make_naca("0012", true);
+  const Curve c = make_naca("0012", TrailingEdge::Sharp);
   EXPECT_NEAR(c.length(), reference, 1e-11 * reference);
   EXPECT_GT(reference, 2.03);  // sanity: a 12 % section is about 2 % longer than twice its chord
   EXPECT_LT(reference, 2.05);
   // Chord and placement: 2 chords, 10 degrees; the length scales, the TE rotates down.
-  const Curve d = make_naca("0012", true, {2.0, 10.0, {0.5, 0.0}});
+  const Curve d = make_naca("0012", TrailingEdge::Sharp, {2.0, 10.0, {0.5, 0.0}});
   EXPECT_NEAR(d.length(), 2 * reference, 2e-11 * reference);
   const Point te = d.point_at(0.0);
   EXPECT_NEAR(te.x, 0.5 + 2 * std::cos(10 * pi / 180), 1e-12);
@@ -85,26 +85,29 @@ TEST(Curves, Naca0012LengthAgainstIndependentIntegration) {
 
 TEST(Curves, NacaSectionsStandardValues) {
   // NACA 0012 half thickness at x = 0.3: 0.06002 (Abbott & von Doenhoff tabulate 6.002 % chord).
-  EXPECT_NEAR(naca_surface_point("0012", false, 0.3, true).y, 0.060025, 2e-5);
+  EXPECT_NEAR(naca_surface_point("0012", TrailingEdge::Blunt, 0.3, FoilSurface::Upper).y, 0.060025, 2e-5);
   // Blunt TE thickness 2 * 5 * 0.12 * (0.2969-0.126-0.3516+0.2843-0.1015) = 0.00252.
-  EXPECT_NEAR(naca_surface_point("0012", false, 1.0, true).y, 0.00126, 1e-6);
-  EXPECT_NEAR(naca_surface_point("0012", true, 1.0, true).y, 0.0, 1e-15);
+  EXPECT_NEAR(naca_surface_point("0012", TrailingEdge::Blunt, 1.0, FoilSurface::Upper).y, 0.00126, 1e-6);
+  EXPECT_NEAR(naca_surface_point("0012", TrailingEdge::Sharp, 1.0, FoilSurface::Upper).y, 0.0, 1e-15);
   // NACA 2412: max camber 2 % at 40 %: mean of upper/lower at x = 0.4 is 0.02 (thickness is
   // perpendicular to the camber line, whose slope is zero there).
-  const Point u = naca_surface_point("2412", true, 0.4, true), l = naca_surface_point("2412", true, 0.4, false);
+  const Point u = naca_surface_point("2412", TrailingEdge::Sharp, 0.4, FoilSurface::Upper);
+  const Point l = naca_surface_point("2412", TrailingEdge::Sharp, 0.4, FoilSurface::Lower);
   EXPECT_NEAR(0.5 * (u.y + l.y), 0.02, 1e-12);
   // NACA 23012: camber at the junction x = m = 0.2025 is k1 m^3 (1 - m) / 6 (the thickness
   // offsets cancel to O(slope^2)); the maximum camber, 1.84 %, is at x = m (1 - sqrt(m/3)) = 0.15.
-  const Point u5 = naca_surface_point("23012", true, 0.2025, true), l5 = naca_surface_point("23012", true, 0.2025, false);
+  const Point u5 = naca_surface_point("23012", TrailingEdge::Sharp, 0.2025, FoilSurface::Upper);
+  const Point l5 = naca_surface_point("23012", TrailingEdge::Sharp, 0.2025, FoilSurface::Lower);
   EXPECT_NEAR(0.5 * (u5.y + l5.y), 15.957 * std::pow(0.2025, 3) * (1 - 0.2025) / 6, 1e-5);
-  const Point u6 = naca_surface_point("23012", true, 0.15, true), l6 = naca_surface_point("23012", true, 0.15, false);
+  const Point u6 = naca_surface_point("23012", TrailingEdge::Sharp, 0.15, FoilSurface::Upper);
+  const Point l6 = naca_surface_point("23012", TrailingEdge::Sharp, 0.15, FoilSurface::Lower);
   EXPECT_NEAR(0.5 * (u6.y + l6.y), 0.01839, 2e-5);
-  const Curve blunt = make_naca("23012", false);
+  const Curve blunt = make_naca("23012", TrailingEdge::Blunt);
   EXPECT_FALSE(blunt.closed());
   EXPECT_GT(blunt.point_at(0.0).y - blunt.point_at(1.0).y, 0.002);
-  EXPECT_THROW(make_naca("23112", true), segwave::Error);
+  EXPECT_THROW(make_naca("23112", TrailingEdge::Sharp), segwave::Error);
   try {
-    (void)make_naca("00x2", true);
+    (void)make_naca("00x2", TrailingEdge::Sharp);
     FAIL();
   } catch (const segwave::Error& e) {
     EXPECT_NE(std::string(e.what()).find("00x2"), std::string::npos);
@@ -153,18 +156,18 @@ TEST(Curves, PolylineFileErrorsNameFileAndLine) {
     std::ofstream f(dir / "good.txt");
     f << "# square\n0 0\n1 0  # comment\n\n1 1\n0 1\n";
   }
-  const Curve sq = make_polyline_from_file(dir / "good.txt", true);
+  const Curve sq = make_polyline_from_file(dir / "good.txt", Closure::Closed);
   EXPECT_NEAR(sq.length(), 4.0, 1e-15);
   const Point p = sq.point_at(0.625);  // 2.5 along: on the third edge
   EXPECT_NEAR(p.x, 0.5, 1e-15);
   EXPECT_NEAR(p.y, 1.0, 1e-15);
-  EXPECT_NEAR(make_polyline_from_file(dir / "good.txt", false).length(), 3.0, 1e-15);
+  EXPECT_NEAR(make_polyline_from_file(dir / "good.txt", Closure::Open).length(), 3.0, 1e-15);
   {
     std::ofstream f(dir / "repeat.txt");
     f << "0 0\n1 0\n1 0\n";
   }
   try {
-    (void)make_polyline_from_file(dir / "repeat.txt", false);
+    (void)make_polyline_from_file(dir / "repeat.txt", Closure::Open);
     FAIL();
   } catch (const segwave::Error& e) {
     const std::string m = e.what();
@@ -181,5 +184,5 @@ TEST(Curves, PolylineFileErrorsNameFileAndLine) {
   } catch (const segwave::Error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.txt:2"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(Curve::polyline("p", {{0, 0}, {0, 0}}, false), segwave::Error);
+  EXPECT_THROW(Curve::polyline("p", {{0, 0}, {0, 0}}, Closure::Open), segwave::Error);
 }

@@ -170,7 +170,8 @@ CylinderErrors cylinder(int n, double gamma) {
   d.jumps = {std::vector<double>(cut.size(), gamma)};
   const auto phi = solver.solve(d);
   const auto b =
-      flow::body_surface(solver, og.xy, {phi, d.jumps}, flow::body_loop(og.linking, {{0, Side::South}}), 1.0, false);
+      flow::body_surface(solver, og.xy, {phi, d.jumps}, flow::body_loop(og.linking, {{0, Side::South}}), 1.0,
+                         flow::LoopEnds::Smooth);
   CylinderErrors e;
   for (std::size_t k = 0; k < b.points.size(); ++k) {
     const double th = k + 1 == b.points.size() ? 2 * pi : theta(b.x[k], b.y[k]);

@@ -34,7 +34,7 @@ struct PanelSolution {
 };
 
 PanelSolution hess_smith(const std::string& digits, double alpha_deg, int n) {
-  const grid::Curve c = grid::make_naca(digits, true, {1.0, alpha_deg, {0.0, 0.0}});
+  const grid::Curve c = grid::make_naca(digits, grid::TrailingEdge::Sharp, {1.0, alpha_deg, {0.0, 0.0}});
   std::vector<grid::Point> p;
   for (int k = 0; k <= n; ++k) p.push_back(c.point_at_parameter(static_cast<double>(k) / n));  // closed: p[n] = p[0]
   std::vector<double> mx(n), my(n), tx(n), ty(n), len(n);

@@ -45,12 +45,12 @@ std::vector<Point> data() {
 TEST(TensionSpline, TendsToCubicSplineAsSigmaVanishes) {
   const auto pts = data();
   std::vector<double> xs, ys;
-  const TensionSpline probe(pts, 0.0, false);
+  const TensionSpline probe(pts, 0.0, Closure::Open);
   for (std::size_t k = 0; k < pts.size(); ++k) xs.push_back(pts[k].x), ys.push_back(pts[k].y);
   const NaturalCubic cx(probe.knots(), xs), cy(probe.knots(), ys);
   std::vector<double> diffs;
   for (const double sigma : {3.0, 1.0, 0.3, 0.1, 0.03, 0.0}) {
-    const TensionSpline sp(pts, sigma, false);
+    const TensionSpline sp(pts, sigma, Closure::Open);
     double d = 0.0;
     for (int q = 0; q <= 600; ++q) {
       const double s = sp.parameter_length() * q / 600;
@@ -71,7 +71,7 @@ TEST(TensionSpline, TendsToPolylineAsSigmaGrows) {
   const auto pts = data();
   std::vector<double> diffs;
   for (const double sigma : {1.0, 10.0, 100.0, 1000.0, 1e5}) {
-    const TensionSpline sp(pts, sigma, false);
+    const TensionSpline sp(pts, sigma, Closure::Open);
     double d = 0.0;
     for (std::size_t l = 0; l + 1 < pts.size(); ++l)
       for (int q = 1; q < 20; ++q) {
@@ -88,7 +88,7 @@ TEST(TensionSpline, TendsToPolylineAsSigmaGrows) {
   EXPECT_LT(diffs.back(), 1e-4);
   EXPECT_GT(diffs.front(), 1e-2);
   // Interpolates the data for every sigma.
-  const TensionSpline sp(pts, 50.0, false);
+  const TensionSpline sp(pts, 50.0, Closure::Open);
   for (std::size_t k = 0; k < pts.size(); ++k) {
     EXPECT_NEAR(sp.at(sp.knots()[k]).x, pts[k].x, 1e-13);
     EXPECT_NEAR(sp.at(sp.knots()[k]).y, pts[k].y, 1e-13);
@@ -104,7 +104,7 @@ TEST(TensionSpline, PeriodicIsC2AcrossTheSeam) {
     loop.push_back({rad * std::cos(th), 0.6 * rad * std::sin(th)});
   }
   for (const double sigma : {0.0, 2.0, 20.0}) {
-    const TensionSpline sp(loop, sigma, true);
+    const TensionSpline sp(loop, sigma, Closure::Closed);
     const double total = sp.parameter_length(), e = 1e-9;
     const Point p0 = sp.at(e), p1 = sp.at(total - e);
     const Point d0 = sp.derivative(e), d1 = sp.derivative(total - e);
@@ -120,7 +120,7 @@ TEST(TensionSpline, PeriodicIsC2AcrossTheSeam) {
     std::printf("periodic sigma %.0f: seam jumps |dP| %.1e |d2P| %.1e (|d2P| = %.3f)\n", sigma,
                 std::hypot(d0.x - d1.x, d0.y - d1.y), std::hypot(s0.x - s1.x, s0.y - s1.y), std::hypot(s0.x, s0.y));
   }
-  const Curve c = make_tension_spline_curve(loop, 1.0, true);
+  const Curve c = make_tension_spline_curve(loop, 1.0, Closure::Closed);
   EXPECT_TRUE(c.closed());
 }
 

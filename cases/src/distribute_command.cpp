@@ -89,7 +89,7 @@ Curve make_curve(const Options& o) {
   const std::string rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
   constexpr double deg = std::numbers::pi / 180.0;
   if (kind == "unit") return Curve::analytic("[0, 1]", [](double u) { return Point{u, 0.0}; },
-                                             [](double) { return Point{1.0, 0.0}; }, false, 1);
+                                             [](double) { return Point{1.0, 0.0}; }, grid::Closure::Open, 1);
   if (kind == "line") {
     const auto v = numbers(rest, 4, spec);
     return grid::make_line({v[0], v[1]}, {v[2], v[3]});
@@ -108,7 +108,8 @@ Curve make_curve(const Options& o) {
     const std::string te = parts.size() == 2 ? parts[1] : "sharp";
     SEGWAVE_REQUIRE(te == "sharp" || te == "blunt", "curve '" << spec << "': trailing edge '" << te << "' (sharp or blunt)");
     SEGWAVE_REQUIRE(o.le.size() == 2, "--le needs two numbers x,y");
-    return grid::make_naca(parts[0], te == "sharp", {o.chord, o.alpha, {o.le[0], o.le[1]}});
+    return grid::make_naca(parts[0], te == "sharp" ? grid::TrailingEdge::Sharp : grid::TrailingEdge::Blunt,
+                           {o.chord, o.alpha, {o.le[0], o.le[1]}});
   }
   if (kind == "joukowski") {
     const auto v = numbers(rest, 2, spec);
@@ -121,7 +122,8 @@ Curve make_curve(const Options& o) {
   if (kind == "file") {
     SEGWAVE_REQUIRE(!rest.empty(), "curve '" << spec << "': expected file:PATH");
     auto points = grid::read_point_file(rest);
-    if (o.fit.empty()) return Curve::polyline(fs::path(rest).filename().string(), std::move(points), o.closed);
+    const grid::Closure closure = o.closed ? grid::Closure::Closed : grid::Closure::Open;
+    if (o.fit.empty()) return Curve::polyline(fs::path(rest).filename().string(), std::move(points), closure);
     const auto fit = split(o.fit, ':');
     SEGWAVE_REQUIRE(fit.size() == 2, "--fit '" << o.fit << "': expected bspline:NB or tension:SIGMA");
     if (fit[0] == "bspline") {
@@ -134,7 +136,7 @@ Curve make_curve(const Options& o) {
       }
       return grid::make_bspline_curve(points, nb);
     }
-    if (fit[0] == "tension") return grid::make_tension_spline_curve(std::move(points), numbers(fit[1], 1, o.fit)[0], o.closed);
+    if (fit[0] == "tension") return grid::make_tension_spline_curve(std::move(points), numbers(fit[1], 1, o.fit)[0], closure);
     SEGWAVE_REQUIRE(false, "--fit '" << o.fit << "': unknown fit '" << fit[0] << "' (bspline or tension)");
   }
   SEGWAVE_REQUIRE(false, "curve '" << spec << "': unknown kind '" << kind << "'. " << curve_help);
@@ -194,7 +196,8 @@ std::vector<double> make_distribution(const std::string& verb, const Options& o,
   }
   if (o.kind == "exponential") {
     SEGWAVE_REQUIRE((first ? 1 : 0) + (o.k ? 1 : 0) == 1 && !last,
-                    "stretch --kind exponential: give exactly one of --first and --k (seed 2, eq 50)");
+                    "stretch --kind exponential: give exactly one of --first and --k "
+                    "(the algebraic mesh generation report, eq 50)");
     return exponential_contraction(o.np, o.k ? *o.k : exponential_k_for_first(o.np, *first));
   }
   SEGWAVE_REQUIRE(false, "stretch: --kind '" << o.kind << "' (need vinokur, geometric or exponential)");
@@ -281,7 +284,8 @@ Subcommand add_distribute_command(CLI::App& parent) {
   const Verb verbs[] = {{"even", "EVEN: np equally spaced points along the curve"},
                         {"evalf", "EVALF: points placed by a given distribution on [0, 1]"},
                         {"zones", "ZONES: np points from zones of expanding, contracting or constant spacing"},
-                        {"stretch", "Stretching by end spacings: Vinokur tanh/sinh, geometric, exponential (seed 2 eq 50)"}};
+                        {"stretch", "Stretching by end spacings: Vinokur tanh/sinh, geometric, exponential "
+                                    "(the algebraic mesh generation report, eq 50)"}};
   std::vector<CLI::App*> apps;
   for (const Verb& v : verbs) {
     CLI::App* verb = sub->add_subcommand(v.name, v.help);

@@ -407,7 +407,7 @@ class SteadyRun {
     const double alpha = c_.alpha_deg * pi / 180.0;
     if (c_.section == "naca") {
       const grid::Curve curve =
-          grid::make_naca(c_.digits, true, {c_.chord, c_.alpha_deg, {0.0, 0.0}});
+          grid::make_naca(c_.digits, grid::TrailingEdge::Sharp, {c_.chord, c_.alpha_deg, {0.0, 0.0}});
       for (int k = 0; k < c_.points; ++k)
         body.push_back(curve.point_at_parameter(static_cast<double>(k) / c_.points));
       centre_ = {0.5 * c_.chord * std::cos(alpha), -0.5 * c_.chord * std::sin(alpha)};

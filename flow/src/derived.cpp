@@ -52,7 +52,9 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
     }
     const grid::LocalPoint p = L.kind(g) == grid::PointKind::Interior ? L.host(g) : L.copies(g).front();
     const int s = p.segment, il = L.il(s), jl = L.jl(s);
-    auto derivative = [&](bool along_i, auto value) {
+    enum class Along { Xi, Eta };
+    auto derivative = [&](Along along, auto value) {
+      const bool along_i = along == Along::Xi;
       const int n = along_i ? il : jl, m = along_i ? p.i : p.j;
       auto at = [&](int k) { return along_i ? value(k, p.j) : value(p.i, k); };
       if (m > 0 && m < n - 1) return 0.5 * (at(m + 1) - at(m - 1));
@@ -62,8 +64,8 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
     auto fx = [&](int i, int j) { return xy.x[L.global(s, i, j)]; };
     auto fy = [&](int i, int j) { return xy.y[L.global(s, i, j)]; };
     auto fp = [&](int i, int j) { return local_value(solver, potential, {s, i, j}); };
-    const double xi_x = derivative(true, fx), xi_y = derivative(true, fy), xi_p = derivative(true, fp);
-    const double et_x = derivative(false, fx), et_y = derivative(false, fy), et_p = derivative(false, fp);
+    const double xi_x = derivative(Along::Xi, fx), xi_y = derivative(Along::Xi, fy), xi_p = derivative(Along::Xi, fp);
+    const double et_x = derivative(Along::Eta, fx), et_y = derivative(Along::Eta, fy), et_p = derivative(Along::Eta, fp);
     const double det = xi_x * et_y - et_x * xi_y;
     out.x[g] = (et_y * xi_p - xi_y * et_p) / det;
     out.y[g] = (-et_x * xi_p + xi_x * et_p) / det;
@@ -106,7 +108,7 @@ BodyLoop body_loop(const Linking& L, const std::vector<grid::SideRef>& pieces) {
 }
 
 BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const Potential& potential,
-                         const BodyLoop& loop, double U, bool sharp_edge) {
+                         const BodyLoop& loop, double U, LoopEnds ends) {
   BodySurface b;
   b.points = loop.points;
   b.closed = loop.closed;
@@ -121,7 +123,7 @@ BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, con
   double area = 0;
   for (int k = 0; k < N; ++k) area += b.x[k] * b.y[k + 1] - b.x[k + 1] * b.y[k];
   b.orientation = area >= 0 ? 1.0 : -1.0;
-  const bool periodic = b.closed && !sharp_edge;
+  const bool periodic = b.closed && ends == LoopEnds::Smooth;
   const double jump_end = b.phi[N] - b.phi[0];  // the cut's jump at point 0 (0 without a cut)
   auto deriv = [&](const std::vector<double>& f, int k, double f_jump) {
     if (k > 0 && k < N)

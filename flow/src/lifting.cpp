@@ -71,7 +71,8 @@ std::vector<std::vector<double>> LiftingProblem::piece_jumps(const std::vector<d
 }
 
 BodySurface LiftingProblem::body_surface(const grid::Coordinates& xy, const Potential& potential, double U) const {
-  return flow::body_surface(laplace_, xy, potential, loop_, U, body_.sharp_trailing_edge);
+  return flow::body_surface(laplace_, xy, potential, loop_, U,
+                            body_.sharp_trailing_edge ? LoopEnds::SharpEdge : LoopEnds::Smooth);
 }
 
 LiftingSolution LiftingProblem::solve(const grid::Coordinates& xy, const LaplaceData& d0, const LaplaceData& d1,

@@ -81,8 +81,9 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
   std::vector<char> done(static_cast<std::size_t>(linking.n_segments()), 0);
   std::vector<double> bx, by;
   // INMESH's linear interpolation between two opposite initialisation sides a and b
-  // (across i for West-East, across j for South-North).
-  auto linear = [&](const SegmentSpec& seg, Side a, Side b, bool across_i) {
+  // (across i from West to East, across j from South to North).
+  auto linear = [&](const SegmentSpec& seg, Side a, Side b) {
+    const bool across_i = a == Side::West;
     const int il = seg.il, jl = seg.jl;
     bx.assign(static_cast<std::size_t>(il * jl), 0.0);
     by.assign(bx.size(), 0.0);
@@ -109,9 +110,9 @@ Coordinates initial_coordinates(const GridSpec& spec, const Linking& linking) {
         return data(Side::East, j);
       }, bx, by);
     } else if (seg.side(Side::East).initialisation() && seg.side(Side::West).initialisation()) {
-      linear(seg, Side::West, Side::East, true);
+      linear(seg, Side::West, Side::East);
     } else if (seg.side(Side::North).initialisation() && seg.side(Side::South).initialisation()) {
-      linear(seg, Side::South, Side::North, false);
+      linear(seg, Side::South, Side::North);
     } else {
       continue;
     }

@@ -28,7 +28,8 @@ double dist(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 // ---------------------------------------------------------------- Curve
 
-Curve Curve::analytic(std::string name, Evaluator point, Evaluator derivative, bool closed, int n_panels) {
+Curve Curve::analytic(std::string name, Evaluator point, Evaluator derivative, Closure closure, int n_panels) {
+  const bool closed = closure == Closure::Closed;
   SEGWAVE_REQUIRE(point, "curve " << name << ": no evaluator");
   SEGWAVE_REQUIRE(n_panels >= 1, "curve " << name << ": n_panels = " << n_panels << " (need >= 1)");
   Curve c;
@@ -52,7 +53,8 @@ Curve Curve::analytic(std::string name, Evaluator point, Evaluator derivative, b
   return c;
 }
 
-Curve Curve::polyline(std::string name, std::vector<Point> points, bool closed) {
+Curve Curve::polyline(std::string name, std::vector<Point> points, Closure closure) {
+  const bool closed = closure == Closure::Closed;
   if (closed && points.size() >= 2 && dist(points.front(), points.back()) == 0.0) points.pop_back();
   SEGWAVE_REQUIRE(points.size() >= 2, "polyline " << name << ": " << points.size() << " points (need >= 2)");
   for (std::size_t k = 1; k < points.size(); ++k)
@@ -172,7 +174,7 @@ Curve make_line(Point a, Point b) {
   SEGWAVE_REQUIRE(dist(a, b) > 0.0, "line: end points coincide at (" << a.x << ", " << a.y << ")");
   return Curve::analytic(
       "line", [a, b](double u) { return Point{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)}; },
-      [a, b](double) { return Point{b.x - a.x, b.y - a.y}; }, false, 1);
+      [a, b](double) { return Point{b.x - a.x, b.y - a.y}; }, Closure::Open, 1);
 }
 
 Curve make_arc(Point centre, double radius, double theta0, double theta1) {
@@ -190,7 +192,7 @@ Curve make_arc(Point centre, double radius, double theta0, double theta1) {
         const double th = theta0 + u * span;
         return Point{-radius * span * std::sin(th), radius * span * std::cos(th)};
       },
-      full, 64);
+      full ? Closure::Closed : Closure::Open, 64);
 }
 
 Curve make_circle(Point centre, double radius, double theta0) {
@@ -230,8 +232,8 @@ std::vector<Point> read_point_file(const std::filesystem::path& file) {
   return points;
 }
 
-Curve make_polyline_from_file(const std::filesystem::path& file, bool closed) {
-  return Curve::polyline(file.filename().string(), read_point_file(file), closed);
+Curve make_polyline_from_file(const std::filesystem::path& file, Closure closure) {
+  return Curve::polyline(file.filename().string(), read_point_file(file), closure);
 }
 
 // ---------------------------------------------------------------- NACA sections
@@ -307,13 +309,15 @@ Point place(Point p, const SectionPlacement& pl) {
 
 }  // namespace
 
-Point naca_surface_point(const std::string& digits, bool sharp_trailing_edge, double x, bool upper) {
+Point naca_surface_point(const std::string& digits, TrailingEdge edge, double x, FoilSurface surface) {
+  const bool sharp_trailing_edge = edge == TrailingEdge::Sharp, upper = surface == FoilSurface::Upper;
   SEGWAVE_REQUIRE(x >= 0.0 && x <= 1.0, "NACA " << digits << ": chord fraction x = " << x << " outside [0, 1]");
   const NacaShape s = naca_shape(digits);
   return naca_point(s, sharp_trailing_edge, x, std::sqrt(x), upper);
 }
 
-Curve make_naca(const std::string& digits, bool sharp_trailing_edge, SectionPlacement placement) {
+Curve make_naca(const std::string& digits, TrailingEdge edge, SectionPlacement placement) {
+  const bool sharp_trailing_edge = edge == TrailingEdge::Sharp;
   SEGWAVE_REQUIRE(placement.chord > 0.0, "NACA " << digits << ": chord = " << placement.chord << " (need > 0)");
   const NacaShape s = naca_shape(digits);
   // u in [0, 1], beta = 2 pi u: x = (1 + cos beta) / 2, sqrt(x) = |cos(beta / 2)|; upper for beta < pi.
@@ -325,7 +329,7 @@ Curve make_naca(const std::string& digits, bool sharp_trailing_edge, SectionPlac
   };
   const std::string name = "NACA " + digits + (sharp_trailing_edge ? " (sharp TE)" : " (blunt TE)");
   // Even number of panels: the leading edge (u = 1/2) is a panel boundary.
-  return Curve::analytic(name, eval, {}, sharp_trailing_edge, 1024);
+  return Curve::analytic(name, eval, {}, sharp_trailing_edge ? Closure::Closed : Closure::Open, 1024);
 }
 
 // ---------------------------------------------------------------- conformal sections
@@ -367,7 +371,8 @@ Curve make_conformal_section(const ConformalSection& sec) {
     const std::complex<double> dz = sec.derivative(zeta) * dzeta;
     return Point{dz.real(), dz.imag()};
   };
-  return Curve::analytic(joukowski_map ? "Joukowski section" : "Karman-Trefftz section", eval, deriv, true, 1024);
+  return Curve::analytic(joukowski_map ? "Joukowski section" : "Karman-Trefftz section", eval, deriv,
+                         Closure::Closed, 1024);
 }
 
 }  // namespace segwave::grid

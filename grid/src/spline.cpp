@@ -94,8 +94,9 @@ std::vector<double> solve_cyclic(const std::vector<double>& sub, const std::vect
 
 }  // namespace
 
-TensionSpline::TensionSpline(std::vector<Point> points, double sigma, bool periodic)
-    : p_(std::move(points)), sigma_(sigma), periodic_(periodic) {
+TensionSpline::TensionSpline(std::vector<Point> points, double sigma, Closure closure)
+    : p_(std::move(points)), sigma_(sigma), periodic_(closure == Closure::Closed) {
+  const bool periodic = periodic_;
   SEGWAVE_REQUIRE(std::isfinite(sigma) && sigma >= 0.0, "tension spline: sigma = " << sigma << " (need >= 0)");
   if (periodic && p_.size() >= 2 && dist(p_.front(), p_.back()) == 0.0) p_.pop_back();
   SEGWAVE_REQUIRE(p_.size() >= (periodic ? 3u : 2u), "tension spline: " << p_.size() << " points (need at least "
@@ -184,8 +185,9 @@ Point TensionSpline::second_derivative(double s) const {
   return {c0 * m_[l].x + c1 * m_[l + 1].x, c0 * m_[l].y + c1 * m_[l + 1].y};
 }
 
-Curve make_tension_spline_curve(std::vector<Point> points, double sigma, bool periodic) {
-  const TensionSpline spline(std::move(points), sigma, periodic);
+Curve make_tension_spline_curve(std::vector<Point> points, double sigma, Closure closure) {
+  const TensionSpline spline(std::move(points), sigma, closure);
+  const bool periodic = spline.periodic();
   const double total = spline.parameter_length();
   const int panels = std::max(64, 8 * static_cast<int>(spline.knots().size()));
   return Curve::analytic(
@@ -195,7 +197,7 @@ Curve make_tension_spline_curve(std::vector<Point> points, double sigma, bool pe
         const Point d = spline.derivative(u * total);
         return Point{d.x * total, d.y * total};
       },
-      periodic, panels);
+      closure, panels);
 }
 
 // ------------------------------------------------------------------ B-splines
@@ -310,7 +312,8 @@ Curve make_bspline_curve(std::span<const Point> points, int nb) {
   const BSplineFit fit(points, nb);
   return Curve::analytic(
       "B-spline fit (nb = " + std::to_string(nb) + ")", [fit](double u) { return fit.at(u); },
-      [fit](double u) { return fit.derivative(u); }, dist(points.front(), points.back()) == 0.0, std::max(64, 16 * nb));
+      [fit](double u) { return fit.derivative(u); },
+      dist(points.front(), points.back()) == 0.0 ? Closure::Closed : Closure::Open, std::max(64, 16 * nb));
 }
 
 }  // namespace segwave::grid

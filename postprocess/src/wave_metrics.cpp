@@ -127,17 +127,18 @@ WaveMetrics wave_metrics(const std::vector<double>& x, const std::vector<double>
   std::size_t u = 0;
   while (u < kind.size() && kind[u] != 1) ++u;
   SEGWAVE_REQUIRE(u < kind.size(), "wave_metrics: no up-crossing downstream of x = " << x_from);
-  auto extremum = [&](std::size_t from, std::size_t to, bool minimum, double& xe, double& fe) {
+  enum class Extremum { Trough, Crest };
+  auto extremum = [&](std::size_t from, std::size_t to, Extremum which, double& xe, double& fe) {
     std::size_t best = from;
     for (std::size_t k = from; k < to; ++k)
-      if (minimum ? eta[k] < eta[best] : eta[k] > eta[best]) best = k;
+      if (which == Extremum::Trough ? eta[k] < eta[best] : eta[k] > eta[best]) best = k;
     parabolic_extremum(x, eta, best, xe, fe);
   };
   std::size_t start = 0;
   while (start < x.size() && x[start] < x_from) ++start;
-  extremum(start, after[u], true, m.first_trough_x, m.first_trough);
+  extremum(start, after[u], Extremum::Trough, m.first_trough_x, m.first_trough);
   const std::size_t crest_end = u + 1 < after.size() ? after[u + 1] : x.size();
-  extremum(after[u], crest_end, false, m.first_crest_x, m.first_crest);
+  extremum(after[u], crest_end, Extremum::Crest, m.first_crest_x, m.first_crest);
   return m;
 }
 

@@ -44,11 +44,14 @@ struct BodyLoop {
 };
 BodyLoop body_loop(const grid::Linking& linking, const std::vector<grid::SideRef>& pieces);
 
-/// The body surface of a potential along a loop. sharp_edge: the loop ends at a sharp
-/// trailing edge: one-sided differences at k = 0 and N (the velocity differs on both
-/// sides); otherwise a closed loop is differenced periodically.
+/// How the surface derivatives treat the loop's ends: SharpEdge, the loop ends at a sharp
+/// trailing edge (one-sided differences at k = 0 and N: the velocity differs on both
+/// sides); Smooth, a closed loop is differenced periodically across its closing point.
+enum class LoopEnds { SharpEdge, Smooth };
+
+/// The body surface of a potential along a loop.
 BodySurface body_surface(const LaplaceSolver& solver, const grid::Coordinates& xy, const Potential& potential,
-                         const BodyLoop& loop, double U, bool sharp_edge);
+                         const BodyLoop& loop, double U, LoopEnds ends);
 
 /// Force coefficients from the pressure on the body polygon (trapezoidal cp on each edge):
 /// C_F = -(1 / chord) sum cp n ds, n out of the body. Stream in +x: drag = x, lift = y.

@@ -17,18 +17,28 @@
 
 namespace segwave::grid {
 
+/// Whether a curve closes on itself (P(1) == P(0)) or has two ends.
+enum class Closure { Open, Closed };
+/// The trailing edge of a NACA section: sharp (the thickness closes at x = 1: a closed
+/// curve) or blunt (the original definition: an open curve from the upper to the lower
+/// trailing-edge point).
+enum class TrailingEdge { Sharp, Blunt };
+/// The side of a section's camber line.
+enum class FoilSurface { Upper, Lower };
+
 class Curve {
  public:
   using Evaluator = std::function<Point(double u)>;
 
   /// Analytic curve P(u), u in [0, 1]. `derivative` (dP/du) may be empty: then a sixth-order
-  /// central difference is used. `closed` means P(1) == P(0) (checked to 1e-9 of the size).
-  /// Corners of a piecewise-smooth curve must fall on panel boundaries k / n_panels.
-  static Curve analytic(std::string name, Evaluator point, Evaluator derivative, bool closed, int n_panels = 512);
+  /// central difference is used. Closure::Closed means P(1) == P(0) (checked to 1e-9 of the
+  /// size). Corners of a piecewise-smooth curve must fall on panel boundaries k / n_panels.
+  static Curve analytic(std::string name, Evaluator point, Evaluator derivative, Closure closure,
+                        int n_panels = 512);
   /// Polyline through `points` (>= 2, no repeated consecutive points: throws naming the index).
-  /// `closed`: a segment from the last point back to the first is added (the first point is
+  /// Closed: a segment from the last point back to the first is added (the first point is
   /// not repeated in `points`; if it is, it is dropped).
-  static Curve polyline(std::string name, std::vector<Point> points, bool closed);
+  static Curve polyline(std::string name, std::vector<Point> points, Closure closure);
 
   const std::string& name() const { return name_; }
   bool closed() const { return closed_; }
@@ -76,7 +86,7 @@ Curve make_circle(Point centre, double radius, double theta0 = 0.0);
 /// Errors name the file and line; repeated consecutive points name their indices.
 std::vector<Point> read_point_file(const std::filesystem::path& file);
 /// Polyline from a point file (see read_point_file).
-Curve make_polyline_from_file(const std::filesystem::path& file, bool closed);
+Curve make_polyline_from_file(const std::filesystem::path& file, Closure closure);
 
 /// Placement of a section: chord, angle of attack (degrees, positive nose up: the trailing edge
 /// goes down), position of the leading edge.
@@ -95,11 +105,11 @@ struct SectionPlacement {
 /// edge and back along the lower surface (counter-clockwise at zero incidence).
 /// Sharp: closed curve. Blunt: open curve from upper to lower trailing-edge point.
 /// Throws segwave::Error naming the designation if it is not supported.
-Curve make_naca(const std::string& digits, bool sharp_trailing_edge, SectionPlacement placement = {});
+Curve make_naca(const std::string& digits, TrailingEdge edge, SectionPlacement placement = {});
 
 /// Upper or lower surface point of a NACA section at chord fraction x in [0, 1], unplaced
 /// (chord 1, leading edge at the origin, zero incidence). For tests and tables.
-Point naca_surface_point(const std::string& digits, bool sharp_trailing_edge, double x, bool upper);
+Point naca_surface_point(const std::string& digits, TrailingEdge edge, double x, FoilSurface surface);
 
 /// Karman-Trefftz (and, for tau = 0, Joukowski) section as an exact conformal map of a circle.
 /// zeta plane: circle of centre `centre` through the trailing-edge singular point zeta = c

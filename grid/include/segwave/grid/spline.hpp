@@ -1,5 +1,5 @@
 #pragma once
-/// Interpolants of discrete boundary data: tension splines (seed 2, equations 56-59) and the
+/// Interpolants of discrete boundary data: tension splines (the algebraic mesh generation report, equations 56-59) and the
 /// least-squares cubic B-spline fit of DPAC's DEF command.
 #include <span>
 #include <vector>
@@ -16,7 +16,7 @@ namespace segwave::grid {
 /// Continuity of g' gives the tridiagonal system (cyclic for periodic ends)
 ///   a_{l-1} g''_{l-1} + (b_{l-1} + b_l) g''_l + a_l g''_{l+1} = (g_{l+1} - g_l)/h_l - (g_l - g_{l-1})/h_{l-1},
 ///   a = 1/(sigma^2 h) - 1/(sigma sinh(sigma h)),  b = coth(sigma h)/sigma - 1/(sigma^2 h).
-/// Open ends: g'' = 0 at both ends (the seed's "two end conditions"; natural spline).
+/// Open ends: g'' = 0 at both ends (the report's "two end conditions"; natural spline).
 /// Periodic: the data are a closed loop (the first point is not repeated; a repeated last point
 /// is dropped), and x, y are C2 across the seam.
 /// sigma >= 0 has units 1 / length (it multiplies s): sigma h -> 0 gives the cubic spline,
@@ -24,7 +24,8 @@ namespace segwave::grid {
 /// sigma h, exponentials for large).
 class TensionSpline {
  public:
-  TensionSpline(std::vector<Point> points, double sigma, bool periodic);
+  /// Closure::Closed: periodic ends (the data are a loop).
+  TensionSpline(std::vector<Point> points, double sigma, Closure closure);
 
   double sigma() const { return sigma_; }
   bool periodic() const { return periodic_; }
@@ -49,7 +50,7 @@ class TensionSpline {
 };
 
 /// The tension spline as a Curve (u = s / s_max).
-Curve make_tension_spline_curve(std::vector<Point> points, double sigma, bool periodic);
+Curve make_tension_spline_curve(std::vector<Point> points, double sigma, Closure closure);
 
 /// Least-squares cubic B-spline fit with nb basis functions (DPAC DEF: nb sets the stiffness;
 /// few basis functions smooth the data, nb = number of points interpolates).

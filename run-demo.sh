@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing (Debian 12, as root), builds segwave in Release,
-# runs the translating hydrofoil (the seed's Figure 8: a foil abruptly put in motion
+# runs the translating hydrofoil (the INMESH report's Figure 8: a foil abruptly put in motion
 # beneath a free surface, the grid regenerated at every stage) and Duncan's (1983)
-# hydrofoil against the measured wave profile, then the seed's example grids, each drawn
+# hydrofoil against the measured wave profile, then the INMESH report's example grids, each drawn
 # with `segwave plot`, writing everything under out/demo/<run>/. Idempotent (each run
-# directory is rewritten); about 2 minutes on 2 cores when already built.
+# directory is rewritten).
 set -euo pipefail
 cd "$(dirname "$0")"
 ./scripts/install-deps.sh

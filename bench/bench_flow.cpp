@@ -1,4 +1,4 @@
-// Flow-solver benchmark of issue 5: the Laplace operator on a single-segment O-grid about
+// Flow-solver benchmark: the Laplace operator on a single-segment O-grid about
 // a circle (self-matched East/West connection with a wake cut, body Neumann, far circle
 // Dirichlet), n points around and n/4 + 1 rings (log-polar, square cells), from 10^4 to
 // 10^6 unknowns. Phases timed separately: topology + symbolic analysis (constructor),

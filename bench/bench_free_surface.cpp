@@ -1,5 +1,5 @@
 // Wall time per time step of the free-surface integration, broken into grid
-// regeneration, assembly + factorisation and solve, against grid size (issue 6).
+// regeneration, assembly + factorisation and solve, against grid size.
 // A standing wave in a tank 2 m x 0.5 m, two segments, ni x nj points with nj ~ ni / 3;
 // 20 RK4 steps of T/100 (80 stages), after one warm-up step. Release build:
 //   build/release/bench/bench_free_surface --benchmark_repetitions=3 --benchmark_report_aggregates_only=true

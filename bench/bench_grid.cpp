@@ -1,4 +1,4 @@
-// Grid-generation benchmark of issue 2: a 350 x 100 single-segment channel with a
+// Grid-generation benchmark: a 350 x 100 single-segment channel with a
 // bump in the floor (y = 0.1 sin^2(pi (x - 1)) for 1 < x < 2 on [0, 3] x [0, 1]),
 // 350 points along floor and top, 100 up the sides with a geometric progression of
 // 1.05 from the floor; Laplace; converged to a maximum point change of 1e-9, from the

@@ -1,4 +1,4 @@
-// Wall time per time step of the lifting free-surface case (the Duncan hydrofoil, issue 6),
+// Wall time per time step of the lifting free-surface case (the Duncan hydrofoil),
 // broken per stage into grid regeneration, assembly + factorisation, solve (two
 // right-hand sides, Kutta condition, W) and the rest (RK4 arithmetic, filter), against
 // grid size: the coarse, medium and fine grids of cases/duncan1983 and a 95 000-point

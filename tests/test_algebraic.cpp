@@ -107,7 +107,7 @@ using segwave::grid::multi_surface_point;
 using segwave::grid::polynomial_blending;
 
 TEST(MultiSurface, Table1BlendingValues) {
-  // Seed 2, Table 1: mesh index, r, interval k, G_k, G_{k+1} (two decimals; the OCR's
+  // The algebraic mesh generation report, Table 1: mesh index, r, interval k, G_k, G_{k+1} (two decimals; the OCR's
   // garbled entries restored by the printed pattern).
   struct Row {
     int index;
@@ -149,7 +149,7 @@ TEST(MultiSurface, WorkedExamplePointAt4_5) {
   // Exact: (-1, 0) + 7/8 (0, 1) + 1/8 (-1/sqrt2, 1/sqrt2).
   EXPECT_NEAR(p.x, -1.0 - 0.125 / std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(p.y, 0.875 + 0.125 / std::sqrt(2.0), 1e-15);
-  // The seed substitutes the table's rounded G_4 = .88 and G_5 = .13 (eq 42) and prints
+  // The report substitutes the table's rounded G_4 = .88 and G_5 = .13 (eq 42) and prints
   // (-1.09, .97); the exact value rounds to (-1.09, .96).
   const std::vector<double> rounded{1, 1, 1, 0.88, 0.13, 0};
   const Point q = multi_surface_point(surfaces, rounded);
@@ -361,7 +361,7 @@ TEST(Algebraic3D, RotatedGridAndWriters) {
 
 #include "algebraic_command.hpp"
 
-TEST(AlgebraicTransitionCase, InputReproducesTheSeedExample) {
+TEST(AlgebraicTransitionCase, InputReproducesTheReportsExample) {
   CLI::App app{"test"};
   const auto sub = segwave::app::add_algebraic_command(app);
   const auto dir = std::filesystem::path(SEGWAVE_BINARY_DIR) / "cases" / "algebraic_transition";
@@ -371,7 +371,7 @@ TEST(AlgebraicTransitionCase, InputReproducesTheSeedExample) {
   std::ostringstream out, err;
   ASSERT_EQ(sub.run(out, err), 0) << err.str();
   EXPECT_NE(out.str().find("P(r = 4.5, t = 0) = (-1.0884, 0.9634)"), std::string::npos) << out.str();
-  // The case grid equals the library's example grid (the input is the seed's surfaces).
+  // The case grid equals the library's example grid (the input is the report's surfaces).
   const StructuredPoints ref = cartesian_polar_example(9, 21);
   std::ifstream csv(dir / "grid.csv");
   std::string line;

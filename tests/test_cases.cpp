@@ -1,4 +1,4 @@
-// Regression tests of the seed's example meshes under cases/ (issue 4): each case runs
+// Regression tests of the INMESH report's example meshes under cases/: each case runs
 // through the `segwave grid` command in-process; the quality figures it asserts are the
 // ones recorded in the case README (tolerances stated there and here).
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ double max_displacement(const std::vector<Plot3dBlock>& a, const std::vector<Plo
   return m;
 }
 
-// ---- Mesh 1 / Mesh 2 (seed Appendix A, rebuilt) -------------------------------------
+// ---- Mesh 1 / Mesh 2 (INMESH report, Appendix A, rebuilt) -------------------------------------
 
 TEST(Mesh1Mesh2, InitialRunThenRestartWithControlModifications) {
   const fs::path d1 = fresh_dir("mesh1"), d2 = fresh_dir("mesh2");
@@ -122,7 +122,7 @@ TEST(CGridFoil, SpacingControlKeepsTheNearBodySpacing) {
   EXPECT_NEAR(c.x[31], 0.5, 1e-12);
   const double hc = first_cell_height(c, 11), hn = first_cell_height(n, 11);
   // README: 0.005424 with control, 0.07734 without (+-2 %): control holds the lines at
-  // the body, Laplace generation spreads them out (seed Figures 1 and 2).
+  // the body, Laplace generation spreads them out (INMESH report, Figures 1 and 2).
   EXPECT_NEAR(hc, 0.005424, 0.02 * 0.005424);
   EXPECT_NEAR(hn, 0.07734, 0.02 * 0.07734);
   EXPECT_GT(hn / hc, 10.0);

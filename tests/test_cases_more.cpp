@@ -1,4 +1,4 @@
-// Regression tests of the seed's Examples 2 and 3 under cases/ (issue 4): each case runs
+// Regression tests of the INMESH report's Examples 2 and 3 under cases/: each case runs
 // through the `segwave grid` command in-process; the figures asserted are the ones recorded
 // in the case README (tolerances stated there and here).
 #include <gtest/gtest.h>

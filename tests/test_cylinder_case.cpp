@@ -1,4 +1,4 @@
-// `segwave run` on the submerged cylinder (issue 6, case 3) in cut-down form: the
+// `segwave run` on the submerged cylinder in cut-down form: the
 // committed case and deck, stopped at t = 8 s instead of 16 s (cases/submerged_cylinder/README.md).
 //
 // What this asserts and why: linear theory (4 pi k0 a^2 exp(-k0 h) = 1.047 mm) is NOT a

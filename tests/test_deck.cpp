@@ -1,4 +1,4 @@
-// INMESH deck errors through the `segwave grid` command (issue 4): every error class
+// INMESH deck errors through the `segwave grid` command: every error class
 // stops the run with a non-zero status, a message naming the line, the segment and the
 // side, and nothing written in the --out directory. Plus: TOML and deck routes give
 // identical grids; a restart of a converged run without modifications converges at once.

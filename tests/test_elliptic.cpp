@@ -212,7 +212,7 @@ double eta_line_deviation(bool control) {
 }  // namespace
 
 TEST(Elliptic, ControlKeepsTheBoundarySpacingOnInteriorLines) {
-  // Seed Figures 1/2: with control, every interior eta line keeps the East/West
+  // The INMESH report's Figures 1/2: with control, every interior eta line keeps the East/West
   // distribution; without control (Laplace) the lines drift towards uniform spacing.
   EXPECT_LT(eta_line_deviation(true), 1e-10);
   EXPECT_GT(eta_line_deviation(false), 0.05);

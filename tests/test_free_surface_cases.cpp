@@ -1,5 +1,5 @@
-// `segwave run` on time-dependent free-surface cases: the standing-wave tank (issue 6,
-// case 4) in cut-down form, resuming from a checkpoint, and bad case files.
+// `segwave run` on time-dependent free-surface cases: the standing-wave tank in cut-down
+// form, resuming from a checkpoint, and bad case files.
 #include <gtest/gtest.h>
 
 #include <filesystem>

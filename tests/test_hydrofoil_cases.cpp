@@ -1,5 +1,5 @@
-// The lifting free-surface cases in cut-down form (issue 6, cases 1 and 2): the
-// translating hydrofoil (seed Figure 8) and Duncan's (1983) hydrofoil, both on the coarse
+// The lifting free-surface cases in cut-down form: the
+// translating hydrofoil (the INMESH report's Figure 8) and Duncan's (1983) hydrofoil, both on the coarse
 // grid of the Duncan resolution study (0.04 m surface spacing, 2 117 points), and resuming
 // a lifting run from its checkpoint.
 #include <gtest/gtest.h>

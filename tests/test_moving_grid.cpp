@@ -1,4 +1,4 @@
-// Regenerating the seed's Example-4 grid (foil in a rectangle) as its upper side moves:
+// Regenerating the INMESH report's Example-4 grid (foil in a rectangle) as its upper side moves:
 // the topology of the free-surface hydrofoil case.
 #include <gtest/gtest.h>
 

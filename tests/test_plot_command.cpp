@@ -1,4 +1,4 @@
-// `segwave plot` (issue 4, Pictures): draws a `segwave grid` run as two PNGs through
+// `segwave plot`: draws a `segwave grid` run as two PNGs through
 // postprocess/scripts/plot_grid.py; clear errors for a directory that is not a run.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes c_grid_foil.inp: the seed's Example 1 (Figures 1 and 2), rebuilt.
+"""Writes c_grid_foil.inp: the INMESH report's Example 1 (Figures 1 and 2), rebuilt.
 
 A 4-segment C-type grid about a NACA 0012 foil (chord 1, 0 <= x <= 1, closed trailing
 edge, standard 4-digit formula with -0.1036). Global C indices I = 0..NI-1 (from the
@@ -11,7 +11,7 @@ the cut), J = 0..NJ-1 outward.
   3: upper wake, I = NI-1-ITE..NI-1  South = the cut (matched to segment 4, reversed)
   4: the cut: IL = ITE+1, JL = 3: j = 0 the row J = 1 above the cut, j = 1 the cut,
      j = 2 the row J = 1 below it. "Segment 4 is used to link Segment 1 with Segment 3
-     to form a cut" (seed, Example 1). Its West side is on the outflow line, its East
+     to form a cut" (INMESH report, Example 1). Its West side is on the outflow line, its East
      side is a short fixed line through the TE, (1, +D), TE, (1, -D): a matched side
      cannot end at the TE (a fixed point), so segment 4 ends on fixed data there.
 Control (cards (3) KSEG KSID): eta lines of 1 and 2 from the lower outflow line

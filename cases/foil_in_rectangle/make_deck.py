@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes foil_in_rectangle.inp: the seed's Example 4 (Figure 7), rebuilt.
+"""Writes foil_in_rectangle.inp: the INMESH report's Example 4 (Figure 7), rebuilt.
 
 A NACA 0012 foil (chord 1, closed trailing edge) in the rectangle [-1, 2] x [-1, 1].
 Coordinate lines wrap the body in an O-ring of 4 segments (1 front/LE, 2 upper surface,
@@ -7,7 +7,7 @@ Coordinate lines wrap the body in an O-ring of 4 segments (1 front/LE, 2 upper s
 boundary: 8 segments arranged as a 3 x 3 block layout around the ring (5 LL, 6 B,
 7 LR, 8 R, 9 UR, 10 T, 11 UL, 12 L; i to the right, j up). At each of the four
 corners of the ring five segment corners meet (two ring segments, a corner segment and
-two side segments): the linking turns each into a five-sided cell (the seed's
+two side segments): the linking turns each into a five-sided cell (the report's
 "irregular five-sided cells above and below the foil"). The upper side of the
 rectangle (North of 11, 10, 9) is where the free-surface case will put its surface.
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes mesh1.inp (INMESH initial-run deck) and mesh2_mods.inp (restart deck,
-cards (5)) for the seed's Appendix A example, rebuilt: Tables A.1/A.2 of the OCR are
+cards (5)) for the report's Appendix A example, rebuilt: Tables A.1/A.2 of the OCR are
 illegible, so the body, the boundary data and the modification cards are our own.
 
 Topology: an O-type ring about an elliptic body (semi-axes 1.0, 0.4) inside the

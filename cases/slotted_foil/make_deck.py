@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""Writes slotted_foil.inp: the seed's Example 2 (Figures 3 and 4), rebuilt.
+"""Writes slotted_foil.inp: the INMESH report's Example 2 (Figures 3 and 4), rebuilt.
 
 A C-type grid about a foil with a notch (slot) in its upper surface, "a model of the
 cross section of an aircraft wing that has a slot on the upper surface from which air is
-exhausted". The seed gives only the figures: the foil, the slot and the deck are ours.
+exhausted". The INMESH report gives only the figures: the foil, the slot and the deck are ours.
 Foil: NACA 0012, chord 1, closed trailing edge, with a trapezoidal slot cut into the upper
 surface between the lips x = XS0 and XS1: walls at 45 degrees (x run WDX) down to a flat
 floor DEPTH below the front lip. Vertical walls (WDX = 0) fold the first cell below the

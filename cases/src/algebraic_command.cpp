@@ -1,7 +1,8 @@
 // `segwave algebraic --input case.toml --out DIR [--no-png]`: the multi-surface transformation of
-// seed 2 on surfaces described in a TOML file. Writes DIR/grid.csv (i j x y), DIR/grid.vts,
-// DIR/surfaces.csv (the control surfaces), DIR/blending.txt (the Table 1 layout) and
-// DIR/grid.png (postprocess/scripts/plot_algebraic.py). Input errors name the file and key.
+// the algebraic mesh generation report on surfaces described in a TOML file. Writes
+// DIR/grid.csv (i j x y), DIR/grid.vts, DIR/surfaces.csv (the control surfaces),
+// DIR/blending.txt (the Table 1 layout) and DIR/grid.png (postprocess/scripts/plot_algebraic.py).
+// Input errors name the file and key.
 #include <toml++/toml.h>
 
 #include <cmath>
@@ -119,12 +120,13 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
   }
   {
     std::ofstream f(dir / "blending.txt");
-    f << "# mesh index, r, interval k, G_k(r), G_k+1(r)   (seed 2 Table 1 layout)\n" << std::fixed;
+    f << "# mesh index, r, interval k, G_k(r), G_k+1(r)   (the algebraic mesh generation report's Table 1 layout)\n"
+      << std::fixed;
     for (int j = 0; j < g.nj; ++j) {
       const double rr = r[static_cast<std::size_t>(j)];
       const auto b = blend(rr);
       const int k = blending == "local-linear" ? std::min(static_cast<int>(std::floor(rr)), n_surfaces - 2) : 1;
-      // Two decimals rounded half up, as the seed's table (0.125 -> .13).
+      // Two decimals rounded half up, as the report's table (0.125 -> .13).
       const auto two = [](double v) { return std::floor(v * 100.0 + 0.5 + 1e-9) / 100.0; };
       f << std::setw(3) << j + 1 << std::setw(7) << std::setprecision(2) << rr << std::setw(3) << k << std::setw(6)
         << two(b[static_cast<std::size_t>(k - 1)]) << std::setw(6) << two(b[static_cast<std::size_t>(k)]) << '\n';
@@ -150,7 +152,8 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 Subcommand add_algebraic_command(CLI::App& parent) {
-  CLI::App* sub = parent.add_subcommand("algebraic", "Multi-surface algebraic grid from a TOML case (seed 2)");
+  CLI::App* sub = parent.add_subcommand(
+      "algebraic", "Multi-surface algebraic grid from a TOML case (the algebraic mesh generation report)");
   auto o = std::make_shared<Options>();
   sub->add_option("--input", o->input, "case file (TOML): [mesh] ni, nj, blending; [[surface]] kind = line | arc")
       ->check(CLI::ExistingFile);

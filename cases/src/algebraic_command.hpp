@@ -1,6 +1,6 @@
 #pragma once
 /// `segwave algebraic`: runs a multi-surface (algebraic) grid case from a TOML input
-/// (cases/algebraic_transition/input.toml is the seed's worked example). Declared here rather
+/// (cases/algebraic_transition/input.toml is the report's worked example). Declared here rather
 /// than in commands.hpp so that it can be wired into run_segwave with one line there:
 ///   subs.push_back(add_algebraic_command(app));
 #include "commands.hpp"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Writes the INMESH deck of a circular cylinder under a free surface (issue 6, case 3).
+"""Writes the INMESH deck of a circular cylinder under a free surface (cases/submerged_cylinder).
 
-The topology is the seed's Example 4 (cases/foil_in_rectangle/make_deck.py): an O-ring of
+The topology is the INMESH report's Example 4 (cases/foil_in_rectangle/make_deck.py): an O-ring of
 4 segments around the body (1 front, 2 top, 3 rear, 4 bottom; i clockwise, j outward)
 inside a 3 x 3 block layout (5 lower-left, 6 bottom, 7 lower-right, 8 right, 9 upper-right,
 10 top, 11 upper-left, 12 left), five-sided cells at the ring's corners. The rectangle is

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Writes the INMESH deck of a lifting foil beneath a free surface (issue 6, cases
+"""Writes the INMESH deck of a lifting foil beneath a free surface (the cases
 translating_hydrofoil and duncan1983).
 
-The topology is the seed's Example 4 (cases/foil_in_rectangle/make_deck.py) with the wake
+The topology is the INMESH report's Example 4 (cases/foil_in_rectangle/make_deck.py) with the wake
 cut added: the rear ring segment and the block behind it are split along the line from the
 trailing edge to the downstream boundary, so that the cut lies on M connections, as the
 flow solver's cuts must (docs/flow.md). 14 segments:

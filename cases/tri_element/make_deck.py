@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""Writes tri_element.inp: the seed's Example 3 (Figures 5 and 6), rebuilt.
+"""Writes tri_element.inp: the INMESH report's Example 3 (Figures 5 and 6), rebuilt.
 
-A multibody grid about a tri-element foil modelled on the augmentor wing (seed ref. 8,
+A multibody grid about a tri-element foil modelled on the augmentor wing (the INMESH report's ref. 8,
 Sorenson 1982): a main element and, behind its trailing edge, two flaps one above the
-other (the upper "shroud" and the lower flap) that form the ejector channel. The seed
+other (the upper "shroud" and the lower flap) that form the ejector channel. The INMESH report
 gives only the figures; the shapes, positions, layout and sizes are ours.
 
 Layout: a 5 x 5 array of blocks (columns: left, main, gap, flaps, right; rows: bottom,

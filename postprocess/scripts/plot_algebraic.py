@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Picture of a multi-surface (algebraic) grid: grid lines and, dashed, the control surfaces
-(seed 2, Figures 8 and 9).
+(the algebraic mesh generation report, Figures 8 and 9).
 
 usage: plot_algebraic.py GRID.csv SURFACES.csv OUT.png
   GRID.csv:     i,j,r,x,y      SURFACES.csv: surface,i,x,y

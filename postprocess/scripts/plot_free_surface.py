@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Free-surface profiles at the output times of a run, stacked like the seed's Figure 8.
+"""Free-surface profiles at the output times of a run, stacked like the INMESH report's Figure 8.
 
 usage: plot_free_surface.py free_surface.csv out.png [--max-profiles N] [--reference file.txt]
 """

@@ -10,7 +10,7 @@ restart.sgw (its deck part gives the topology: side types, matches). Writes
   NAME_physical.png       the physical grid, each segment in its own colour, fixed
                           sides in black, the N-sided cells of irregular junctions
                           (N != 4 segment corners meeting) filled in red;
-  NAME_computational.png  the computational region as the seed's Figures 1a-7a sketch
+  NAME_computational.png  the computational region as the INMESH report's Figures 1a-7a sketch
                           it: one rectangle per segment (number, IL x JL), fixed sides
                           solid, matched sides dashed, and each match drawn as a line
                           labelled with the two side numbers (r: reversed order).

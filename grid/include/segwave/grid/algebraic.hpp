@@ -1,5 +1,5 @@
 #pragma once
-/// Algebraic grid generation (seed 2, "algebraic mesh generation"):
+/// Algebraic grid generation (the algebraic mesh generation report):
 /// transfinite interpolation (Gordon-Hall / Coons) and the multi-surface transformation.
 ///
 /// Conventions: a StructuredPoints holds ni x nj points, index k = i + ni * j (i fastest),
@@ -38,7 +38,7 @@ StructuredPoints transfinite_interpolation(std::span<const Point> south, std::sp
                                            bool arclength_blending = false);
 
 // ---------------------------------------------------------------------------------------------
-// Multi-surface transformation (Eiseman; seed 2, equations 1-27).
+// Multi-surface transformation (Eiseman; the algebraic mesh generation report, equations 1-27).
 //
 // N parametrised surfaces (curves in 2D) P_1(t) .. P_N(t) are sampled at the same ni values of
 // the surface parameter t: surfaces[k][i] = P_{k+1}(t_i). P_1 and P_N are the bounding surfaces,
@@ -87,15 +87,15 @@ Point hermite_cubic(Point p0, Point p1, Point dp0, Point dp1, double r);
 StructuredPoints hermite_orthogonal_grid(std::span<const Point> inner, std::span<const Point> outer,
                                          std::span<const double> r_values, double m0, double m1);
 
-/// The seed's worked example (Figures 7-9, Table 1): the 7 control surfaces of the transition
+/// The report's worked example (Figures 7-9, Table 1): the 7 control surfaces of the transition
 /// from the Cartesian system below the line l(t) = (2t - 1, 0) to the polar system beyond the arc
 /// sqrt(2) u(t), u(t) = (-cos theta, sin theta), theta = (2t + 1) pi / 4, at the surface parameter
 /// t: P_1..P_4 = l - (0, 5/2), l - (0, 2), l - (0, 1), l; P_5..P_7 = sqrt 2 u, (1 + sqrt 2) u,
-/// (3/2 + sqrt 2) u. (The OCR garbles the offsets; these follow from the seed's uniformity
+/// (3/2 + sqrt 2) u. (The OCR garbles the offsets; these follow from the report's uniformity
 /// conditions 2 C_1 = C_2 = C_3 and C_5 = 2 C_6 with T = (0, 1) and w = u, eqs 30-38.)
 std::vector<Point> cartesian_polar_surfaces(double t);
 /// The example grid: ni points in t on [0, 1] (i), nj points in r on [1, 6] (j), local linear
-/// blending of the 7 surfaces. The seed's mesh is 9 x 21 in (t, r).
+/// blending of the 7 surfaces. The report's mesh is 9 x 21 in (t, r).
 StructuredPoints cartesian_polar_example(int ni = 9, int nj = 21);
 
 }  // namespace segwave::grid

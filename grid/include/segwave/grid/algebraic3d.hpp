@@ -1,5 +1,5 @@
 #pragma once
-/// Three-dimensional algebraic grids (seed 2): the frustum-of-a-pyramid mapping (eqs 46-47),
+/// Three-dimensional algebraic grids (the algebraic mesh generation report): the frustum-of-a-pyramid mapping (eqs 46-47),
 /// a 3D grid made by rotating a 2D grid about an axis (the spike-nosed body idea), and the 3D
 /// multi-block Plot3D writer.
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-/// INMESH card-image decks (seed Appendix A; DESIGN.md).
+/// INMESH card-image decks (the INMESH report's Appendix A; docs/decks.md).
 ///
 /// Free-format numbers (blanks or commas, any line breaks between numbers).
 /// Initial run (INT = 0): card (1) E1 E2 MAX RF INT, then per segment card (2)

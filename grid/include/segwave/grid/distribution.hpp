@@ -37,7 +37,7 @@ std::vector<double> geometric_by_ratio(int np, double ratio);
 /// The ratio found by geometric_by_first (for reports).
 double geometric_ratio_for_first(int np, double first);
 
-/// Exponential contraction of seed 2 (its equation 50, Smith and Weigel):
+/// Exponential contraction of the algebraic mesh generation report (its equation 50, Smith and Weigel):
 /// t(r) = (e^{k r} - 1) / (e^k - 1), r = k_index / (np - 1). k > 0 clusters towards t = 0,
 /// k < 0 towards t = 1, k = 0 is uniform.
 std::vector<double> exponential_contraction(int np, double k);

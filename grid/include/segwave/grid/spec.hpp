@@ -1,5 +1,5 @@
 #pragma once
-/// The segmented-grid input model (INMESH semantics, DESIGN.md).
+/// The segmented-grid input model (INMESH semantics, docs/design.md).
 ///
 /// A GridSpec is exactly what an INMESH card deck carries (cards 1-4), so a deck
 /// reads into it without loss; the TOML case file produces the same structure.

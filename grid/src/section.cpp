@@ -57,7 +57,7 @@ Curve point_file_section(const std::filesystem::path& file) {
   }
   if (area < 0) std::reverse(p.begin() + 1, p.end());
   p.push_back(p.front());  // open spline from the trailing edge back to it: a corner there
-  const TensionSpline spline(std::move(p), 0.0, false);
+  const TensionSpline spline(std::move(p), 0.0, Closure::Open);
   const double total = spline.parameter_length();
   return Curve::analytic(
       "points from " + file.filename().string(), [spline, total](double u) { return spline.at(u * total); },
@@ -65,12 +65,12 @@ Curve point_file_section(const std::filesystem::path& file) {
         const Point d = spline.derivative(u * total);
         return Point{d.x * total, d.y * total};
       },
-      true, std::max(512, 8 * static_cast<int>(spline.knots().size())));
+      Closure::Closed, std::max(512, 8 * static_cast<int>(spline.knots().size())));
 }
 
 Curve native_curve(const SectionShape& shape) {
   switch (shape.kind) {
-    case SectionShape::Kind::Naca: return make_naca(shape.naca, true);
+    case SectionShape::Kind::Naca: return make_naca(shape.naca, TrailingEdge::Sharp);
     case SectionShape::Kind::Joukowski: return make_conformal_section(joukowski(shape.eps, shape.delta));
     case SectionShape::Kind::KarmanTrefftz:
       return make_conformal_section({{-shape.eps, shape.delta}, 1.0, shape.trailing_edge_angle_deg * pi / 180.0});

@@ -61,7 +61,7 @@ Body naca_body(const std::string& digits, double chord, double alpha_deg, double
   const double a = alpha_deg * pi / 180.0;
   // Mid-chord at (0, -depth): the leading edge half a chord ahead along the (nose-up) chord line.
   const grid::Point le{-0.5 * chord * std::cos(a), -depth + 0.5 * chord * std::sin(a)};
-  const grid::Curve curve = grid::make_naca(digits, true, {chord, alpha_deg, le});
+  const grid::Curve curve = grid::make_naca(digits, grid::TrailingEdge::Sharp, {chord, alpha_deg, le});
   Body body;
   body.lifting = true;
   body.chord = chord;

@@ -1,6 +1,6 @@
 # segwave::core -- what every library shares: the error types and the checks that throw
-# them, and atomic file output.
-add_library(segwave_core src/atomic_file.cpp)
+# them, atomic file output, checked input files and the memory a run may use.
+add_library(segwave_core src/atomic_file.cpp src/input_file.cpp src/memory.cpp)
 add_library(segwave::core ALIAS segwave_core)
 target_include_directories(segwave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(segwave_core PRIVATE segwave_options)

@@ -340,8 +340,8 @@ TEST(TomlInput, SyntaxErrorsAndFilesThatAreNotTomlNameTheFile) {
   const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / "toml_input";
   fs::remove_all(dir);
   fs::create_directories(dir / "case.toml");
-  expect_one(problems_of([&] { TomlDocument::parse_file(dir / "case.toml"); }), {"case.toml: is a directory"});
-  expect_one(problems_of([&] { TomlDocument::parse_file(dir / "none.toml"); }), {"none.toml: cannot read"});
+  expect_one(problems_of([&] { TomlDocument::parse_file(dir / "case.toml"); }), {"case.toml: is a directory, not a TOML file"});
+  expect_one(problems_of([&] { TomlDocument::parse_file(dir / "none.toml"); }), {"none.toml: cannot read the TOML file: No such file or directory"});
   std::ofstream(dir / "ok.toml") << "a = 1.5\n";
   TomlDocument doc = TomlDocument::parse_file(dir / "ok.toml");
   double a = 0;

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "segwave/core/error.hpp"
+#include "segwave/core/input_file.hpp"
 
 namespace segwave::app {
 namespace {
@@ -503,21 +504,14 @@ TomlDocument TomlDocument::parse(std::string_view text, const std::string& sourc
 
 TomlDocument TomlDocument::parse_file(const fs::path& file) {
   const std::string name = file.string();
+  std::ifstream in = open_input_file(file, "TOML file");
   std::error_code ec;
-  const fs::file_status st = fs::status(file, ec);
-  if (ec || !fs::exists(st)) throw InputError(name, {name + ": cannot read: " + (ec ? ec.message() : "no such file")});
-  if (!fs::is_regular_file(st))
-    throw InputError(
-        name, {name + (fs::is_directory(st) ? ": is a directory" : ": is not a regular file") + ", not a TOML file"});
-  const auto size = fs::file_size(file, ec);
-  if (!ec && size > max_text_bytes)
+  if (const auto size = fs::file_size(file, ec); !ec && size > max_text_bytes)
     throw InputError(name, {name + ": " + std::to_string(size) + " bytes, more than the " +
                             std::to_string(max_text_bytes) + " a TOML input may have"});
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream ss;
-  if (in) ss << in.rdbuf();
-  if (!in || in.bad()) throw InputError(name, {name + ": cannot read: " + std::generic_category().message(errno)});
-  return parse(ss.str(), name);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), name);
 }
 
 const std::string& TomlDocument::source() const { return state_->source; }
@@ -593,6 +587,10 @@ const toml::node* TomlTable::get(std::string_view key) {
   auto& asked = state_->record(table_, path_).asked;
   if (std::find(asked.begin(), asked.end(), key) == asked.end()) asked.emplace_back(key);
   return table_->get(key);
+}
+
+void TomlTable::skip(std::initializer_list<std::string_view> keys) {
+  for (auto key : keys) get(key);
 }
 
 void TomlTable::missing(std::string_view key) {

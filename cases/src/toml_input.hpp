@@ -160,6 +160,10 @@ class TomlTable {
   /// The tables of [[path.key]] (or key = [{...}, ...]); empty when absent.
   std::vector<TomlTable> tables(std::string_view key);
 
+  /// Allows keys without reading them: for a table whose other values cannot be checked
+  /// (its `type` is wrong), so that they are not reported as unknown as well.
+  void skip(std::initializer_list<std::string_view> keys);
+
   /// Records a problem about a key of this table ("file:line: path.key = value: message");
   /// for checks that involve several values. The key counts as allowed.
   void problem(std::string_view key, const std::string& message);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "segwave/core/error.hpp"
+#include "segwave/core/input_file.hpp"
 
 namespace segwave::grid {
 namespace {
@@ -200,8 +201,7 @@ Curve make_circle(Point centre, double radius, double theta0) {
 // ---------------------------------------------------------------- point files
 
 std::vector<Point> read_point_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  SEGWAVE_REQUIRE(in, "cannot open point file " << file.string());
+  std::ifstream in = open_input_file(file, "point file");
   std::vector<Point> points;
   std::vector<int> lines;
   std::string line;

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "segwave/core/error.hpp"
+#include "segwave/core/input_file.hpp"
+#include "segwave/core/memory.hpp"
 
 namespace segwave::grid {
 namespace {
@@ -45,24 +47,15 @@ class Reader {
   bool done() const { return k_ >= t_.size(); }
   int line() const { return done() ? (t_.empty() ? 1 : t_.back().line) : t_[k_].line; }
 
-  double real(const std::string& what) {
-    const Token& tok = next(what);
-    double v = 0;
-    const char* b = tok.text.data();
-    const char* e = b + tok.text.size();
-    if (*b == '+') ++b;
-    auto [p, ec] = std::from_chars(b, e, v);
-    if (ec != std::errc() || p != e || !std::isfinite(v)) fail(tok.line, "'" + tok.text + "' is not a number (" + what + ")");
-    return v;
-  }
+  double real(const std::string& what) { return number(next(what), what); }
   int integer(const std::string& what) {
-    const int ln = line();
-    const double v = real(what);
-    if (v != std::floor(v) || std::abs(v) > 1e9) {
-      std::ostringstream m;
-      m << v << " is not a whole number (" << what << ")";
-      fail(ln, m.str());
-    }
+    const Token& tok = next(what);
+    const double v = number(tok, what);
+    if (v != std::floor(v)) fail(tok.line, "'" + tok.text + "' is not a whole number (" + what + ")");
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      fail(tok.line, "'" + tok.text + "' is out of the range of an integer (" +
+                         std::to_string(std::numeric_limits<int>::min()) + " to " +
+                         std::to_string(std::numeric_limits<int>::max()) + ") for " + what);
     return static_cast<int>(v);
   }
   [[noreturn]] void fail(int ln, const std::string& message) const {
@@ -70,6 +63,18 @@ class Reader {
   }
 
  private:
+  double number(const Token& tok, const std::string& what) const {
+    double v = 0;
+    const char* b = tok.text.data();
+    const char* e = b + tok.text.size();
+    if (*b == '+') ++b;
+    auto [p, ec] = std::from_chars(b, e, v);
+    if (ec == std::errc::result_out_of_range && p == e)
+      fail(tok.line, "'" + tok.text + "' is out of the range of a double (" + what + ")");
+    if (ec != std::errc() || p != e || !std::isfinite(v))
+      fail(tok.line, "'" + tok.text + "' is not a number (" + what + ")");
+    return v;
+  }
   const Token& next(const std::string& what) {
     if (done())
       throw InputError(source_, {source_ + ":" + std::to_string(line()) + ": the deck ends (after this line) where " +
@@ -98,6 +103,7 @@ Deck parse_deck(std::string_view text, const std::string& source) {
   if (init != 0 && init != 1) r.fail(ln_int, "INT = " + std::to_string(init) + " must be 0 (initial run) or 1 (restart)");
   if (sor.max_iterations < 1) r.fail(ln_max, "MAX = " + std::to_string(sor.max_iterations) + " must be at least 1");
   deck.restart = init == 1;
+  const MemoryLimit memory = memory_limit();
   if (deck.restart) {
     while (!r.done()) {
       ControlModification m;
@@ -122,9 +128,9 @@ Deck parse_deck(std::string_view text, const std::string& source) {
       r.fail(seg.line, "segment " + std::to_string(seg.number) + " found where segment " + std::to_string(expected) +
                            " was expected (segments are numbered in order); was the previous side's boundary data "
                            "longer or shorter than its IL/JL?");
-    if (seg.il < 3 || seg.jl < 3 || seg.il > 100000 || seg.jl > 100000)
-      r.fail(seg.line, "segment " + std::to_string(seg.number) + ": IL = " + std::to_string(seg.il) +
-                           ", JL = " + std::to_string(seg.jl) + " (each must be 3 or more)");
+    // Before the side data is read: IL and JL are the lengths of its lists.
+    if (const std::string m = segment_size_problem(seg.il, seg.jl, memory.bytes, memory.source); !m.empty())
+      r.fail(seg.line, "segment " + std::to_string(seg.number) + ": " + m);
     std::array<bool, 4> seen{false, false, false, false};
     std::string previous;  // label of the side read before, for count-mismatch hints
     for (int c = 0; c < 4; ++c) {
@@ -170,13 +176,7 @@ Deck parse_deck(std::string_view text, const std::string& source) {
   return deck;
 }
 
-Deck read_deck(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  SEGWAVE_REQUIRE(in, "cannot open deck " << file.string());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_deck(ss.str(), file.string());
-}
+Deck read_deck(const std::filesystem::path& file) { return parse_deck(read_input_file(file, "deck"), file.string()); }
 
 std::string format_deck(const GridSpec& spec) {
   std::ostringstream out;

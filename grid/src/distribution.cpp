@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "segwave/core/error.hpp"
+#include "segwave/core/input_file.hpp"
 
 namespace segwave::grid {
 namespace {
@@ -133,8 +134,7 @@ std::vector<double> validate_distribution(std::vector<double> v, const std::stri
 }
 
 std::vector<double> read_distribution_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  SEGWAVE_REQUIRE(in, "cannot open distribution file " << file.string());
+  std::ifstream in = open_input_file(file, "distribution file");
   std::vector<double> v;
   std::string line;
   int number = 0;
@@ -337,8 +337,7 @@ std::vector<double> zones_distribution(std::span<const Zone> zones, int np) {
 }
 
 std::vector<Zone> read_zones_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  SEGWAVE_REQUIRE(in, "cannot open zones file " << file.string());
+  std::ifstream in = open_input_file(file, "zones file");
   std::vector<Zone> zones;
   std::string line;
   int number = 0;

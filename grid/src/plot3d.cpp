@@ -5,6 +5,7 @@
 
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
+#include "segwave/core/input_file.hpp"
 
 namespace segwave::grid {
 
@@ -34,26 +35,31 @@ void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlo
 }
 
 std::vector<Plot3dBlock> read_plot3d(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  SEGWAVE_REQUIRE(in, "cannot open Plot3D file " << file.string());
+  std::ifstream in = open_input_file(file, "Plot3D file");
   long nb = 0;
   SEGWAVE_REQUIRE(in >> nb && nb > 0 && nb < 100000,
                   file.string() << ": first value must be the number of blocks (got " << nb << ")");
   std::vector<Plot3dBlock> blocks(static_cast<std::size_t>(nb));
+  std::int64_t total = 0;
   for (long b = 0; b < nb; ++b) {
     auto& bl = blocks[static_cast<std::size_t>(b)];
     SEGWAVE_REQUIRE(in >> bl.ni >> bl.nj && bl.ni > 0 && bl.nj > 0,
                     file.string() << ": block " << b + 1 << ": cannot read its dimensions ni nj");
+    total += std::int64_t{bl.ni} * bl.nj;
+    SEGWAVE_REQUIRE(total <= max_grid_points, file.string() << ": block " << b + 1 << " is " << bl.ni << " x "
+                                                            << bl.nj << "; the blocks have more than the "
+                                                            << max_grid_points << " points a grid may have");
   }
   for (long b = 0; b < nb; ++b) {
     auto& bl = blocks[static_cast<std::size_t>(b)];
     const std::size_t n = static_cast<std::size_t>(bl.ni) * static_cast<std::size_t>(bl.nj);
-    bl.x.resize(n);
-    bl.y.resize(n);
     for (auto* v : {&bl.x, &bl.y})
-      for (std::size_t k = 0; k < n; ++k)
-        SEGWAVE_REQUIRE(in >> (*v)[k], file.string() << ": block " << b + 1 << ": value " << k + 1 << " of "
-                                                      << (v == &bl.x ? "x" : "y") << " is missing or not a number");
+      for (std::size_t k = 0; k < n; ++k) {
+        double d = 0;
+        SEGWAVE_REQUIRE(in >> d, file.string() << ": block " << b + 1 << ": value " << k + 1 << " of "
+                                               << (v == &bl.x ? "x" : "y") << " is missing or not a number");
+        v->push_back(d);
+      }
   }
   return blocks;
 }

@@ -1,11 +1,13 @@
 #include "segwave/grid/restart.hpp"
 
-#include <fstream>
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
+#include "segwave/core/input_file.hpp"
 
 namespace segwave::grid {
 
@@ -26,12 +28,12 @@ void write_restart(const std::filesystem::path& file, const GridSpec& spec, cons
 
 RestartState read_restart(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::ifstream in(file);
-  SEGWAVE_REQUIRE(in, "cannot open restart file " << name);
+  const std::string content = read_input_file(file, "restart file");
+  std::istringstream in(content);
   std::string header;
   std::getline(in, header);
   if (header.rfind("segwave-restart 1", 0) != 0)
-    throw InputError(name, {name + ":1: not a segwave restart file (first line '" + header + "')"});
+    throw InputError(name, {name + ":1: not a segwave restart file (first line '" + header.substr(0, 60) + "')"});
   std::stringstream deck_text;
   std::string line;
   int line_no = 1, mesh_line = 0;
@@ -48,6 +50,10 @@ RestartState read_restart(const std::filesystem::path& file) {
   std::string text(1, '\n');
   text += deck_text.str();
   Deck deck = parse_deck(text, name);
+  if (deck.restart) throw InputError(name, {name + ":2: the stored deck is a restart deck (INT = 1), not a grid"});
+  // The stored grid was valid when it was written; checking it again also bounds the mesh
+  // sizes before the mesh is read.
+  require_valid(deck.spec);
   RestartState st;
   st.spec = std::move(deck.spec);
   for (const SegmentSpec& seg : st.spec.segments) {
@@ -55,12 +61,17 @@ RestartState read_restart(const std::filesystem::path& file) {
     if (!(in >> b.ni >> b.nj) || b.ni != seg.il || b.nj != seg.jl)
       throw InputError(name, {name + ": mesh block " + std::to_string(seg.number) + " should be " +
                               std::to_string(seg.il) + " x " + std::to_string(seg.jl)});
-    b.x.resize(static_cast<std::size_t>(b.ni * b.nj));
-    b.y.resize(b.x.size());
-    for (std::size_t k = 0; k < b.x.size(); ++k)
-      if (!(in >> b.x[k] >> b.y[k]))
+    const std::size_t n = static_cast<std::size_t>(b.ni) * static_cast<std::size_t>(b.nj);
+    b.x.reserve(std::min(n, content.size() / 4));  // a point takes 4 bytes of text at least
+    b.y.reserve(b.x.capacity());
+    for (std::size_t k = 0; k < n; ++k) {
+      double x = 0, y = 0;
+      if (!(in >> x >> y) || !std::isfinite(x) || !std::isfinite(y))
         throw InputError(name, {name + ": mesh block " + std::to_string(seg.number) + ": point " +
-                                std::to_string(k + 1) + " is missing or not a number"});
+                                std::to_string(k + 1) + " is missing or not a finite number"});
+      b.x.push_back(x);
+      b.y.push_back(y);
+    }
     st.blocks.push_back(std::move(b));
   }
   return st;

@@ -1,7 +1,9 @@
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "segwave/core/error.hpp"
+#include "segwave/core/memory.hpp"
 #include "segwave/grid/spec.hpp"
 
 namespace segwave::grid {
@@ -19,29 +21,72 @@ std::string where(const GridSpec& spec, const SegmentSpec& seg, Side side) {
   return out.str();
 }
 
+// "file:line: " of a segment's card (2), as far as known.
+std::string segment_where(const GridSpec& spec, const SegmentSpec& seg) {
+  if (seg.line <= 0) return "";
+  return (spec.source.empty() ? "line " : spec.source + ":") + std::to_string(seg.line) + ": ";
+}
+
+std::string memory_problem(std::int64_t points, std::int64_t memory_bytes, const std::string& memory_source) {
+  const std::int64_t need = grid_memory_estimate(points);
+  if (need <= memory_bytes) return "";
+  return "generating it needs about " + bytes_text(need) + " (estimate for " + std::to_string(points) +
+         " points), more than the " + bytes_text(memory_bytes) + " available (" + memory_source + ")";
+}
+
 }  // namespace
 
+std::int64_t grid_memory_estimate(std::int64_t points) {
+  const double n = static_cast<double>(std::max<std::int64_t>(points, 2));
+  const double bytes = 16.0 * 1024 * 1024 + 128.0 * n * std::log2(n);
+  return bytes >= 0x1p62 ? std::int64_t{1} << 62 : static_cast<std::int64_t>(bytes);
+}
+
+std::string segment_size_problem(std::int64_t il, std::int64_t jl, std::int64_t memory_bytes,
+                                 const std::string& memory_source) {
+  const std::string sizes = "IL = " + std::to_string(il) + ", JL = " + std::to_string(jl);
+  if (il < 3 || jl < 3) return sizes + ": each must be 3 or more";
+  // il, jl < 2^31 (ints or checked 64-bit values), so il * jl cannot overflow 64 bits.
+  if (il > max_grid_points || jl > max_grid_points || il * jl > max_grid_points)
+    return sizes + ": " + std::to_string(il * jl) + " points, more than the " + std::to_string(max_grid_points) +
+           " a segment may have";
+  if (std::string m = memory_problem(il * jl, memory_bytes, memory_source); !m.empty()) return sizes + ": " + m;
+  return "";
+}
+
 std::vector<std::string> validate(const GridSpec& spec) {
+  const MemoryLimit limit = memory_limit();
+  return validate(spec, limit.bytes, limit.source);
+}
+
+std::vector<std::string> validate(const GridSpec& spec, std::int64_t memory_bytes, const std::string& memory_source) {
   std::vector<std::string> problems;
   auto problem = [&](const std::string& text) { problems.push_back(text); };
   const int n = spec.n_segments();
   if (n == 0) problem("no segments defined");
+  std::int64_t total = 0;
   for (int s = 0; s < n; ++s) {
     const SegmentSpec& seg = spec.segments[static_cast<std::size_t>(s)];
     if (seg.number != s + 1) {
       std::ostringstream m;
-      m << (seg.line > 0 ? "line " + std::to_string(seg.line) + ": " : "") << "segment number " << seg.number
-        << " found where segment " << s + 1 << " was expected (segments are numbered 1.." << n << " in order)";
+      m << segment_where(spec, seg) << "segment number " << seg.number << " found where segment " << s + 1
+        << " was expected (segments are numbered 1.." << n << " in order)";
       problem(m.str());
     }
-    if (seg.il < 3 || seg.jl < 3) {
-      std::ostringstream m;
-      m << (seg.line > 0 ? "line " + std::to_string(seg.line) + ": " : "") << "segment " << seg.number << ": IL = "
-        << seg.il << ", JL = " << seg.jl << "; both must be at least 3";
-      problem(m.str());
+    if (std::string m = segment_size_problem(seg.il, seg.jl, memory_bytes, memory_source); !m.empty()) {
+      problem(segment_where(spec, seg) + "segment " + std::to_string(seg.number) + ": " + m);
       continue;
     }
+    total += std::int64_t{seg.il} * seg.jl;
   }
+  if (problems.empty() && total > max_grid_points)
+    problem((spec.source.empty() ? "" : spec.source + ": ") + "the grid has " + std::to_string(total) +
+            " points in its " + std::to_string(n) + " segments, more than the " + std::to_string(max_grid_points) +
+            " a grid may have");
+  else if (problems.empty())
+    if (std::string m = memory_problem(total, memory_bytes, memory_source); !m.empty())
+      problem((spec.source.empty() ? "" : spec.source + ": ") + "the grid has " + std::to_string(total) +
+              " points in " + std::to_string(n) + " segments; " + m);
   if (!problems.empty()) return problems;  // numbering/sizes broken: side checks would mislead
 
   for (const SegmentSpec& seg : spec.segments) {

@@ -95,11 +95,33 @@ struct GridSpec {
   SegmentSpec& segment(int number) { return segments[static_cast<std::size_t>(number - 1)]; }
 };
 
-/// Every problem of a spec's topology and data: segment numbering, sizes, side types,
-/// matches (existing, symmetric, same point count, orientation-consistent), data counts,
-/// control sides. Each message names the segment and side (and input line when known).
-/// Empty when the spec is valid.
+/// The most points a segment (IL x JL) and a whole grid may have: 2^26. It keeps every
+/// point index, cell index and sparse-matrix entry count of the linking and the generators
+/// in an int with a margin (the fast generator's matrix has about ten entries per point).
+inline constexpr std::int64_t max_grid_points = std::int64_t{1} << 26;
+
+/// Bytes that generating a grid of `points` points with the fast solver needs: an upper
+/// estimate of the peak memory (the sparse LU factors grow like n log n). Measured peaks
+/// are 1.7-2.0 kB per point from 1e4 to 1e6 points; the estimate is 16 MiB + 128 n log2 n
+/// bytes, 20-45 % above them (docs/reliability.md).
+std::int64_t grid_memory_estimate(std::int64_t points);
+
+/// What is wrong with a segment of il x jl points, "" if nothing: fewer than 3 points
+/// along a side, more than max_grid_points points, or more memory than `memory_bytes`
+/// (the limit's `memory_source` is named in the message). 64-bit arguments, so that no
+/// product overflows before the check.
+std::string segment_size_problem(std::int64_t il, std::int64_t jl, std::int64_t memory_bytes,
+                                 const std::string& memory_source);
+
+/// Every problem of a spec's topology and data: segment numbering, sizes (points per segment
+/// and in total against max_grid_points, the memory estimate against segwave::memory_limit()),
+/// side types, matches (existing, symmetric, same point count, orientation-consistent), data
+/// counts, control sides. Each message names the segment and side (and input line when
+/// known). Empty when the spec is valid. Sizes are checked first: nothing is allocated for a
+/// spec with a size problem.
 std::vector<std::string> validate(const GridSpec& spec);
+/// The same against a given memory limit (bytes) instead of the machine's.
+std::vector<std::string> validate(const GridSpec& spec, std::int64_t memory_bytes, const std::string& memory_source);
 
 /// Throws InputError with every problem of validate() if there are any.
 void require_valid(const GridSpec& spec);

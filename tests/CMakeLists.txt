@@ -4,5 +4,8 @@ add_executable(segwave_tests ${segwave_test_sources})
 target_link_libraries(segwave_tests PRIVATE segwave::app segwave::grid segwave::flow segwave::coupling segwave::postprocess
   nlohmann_json::nlohmann_json GTest::gtest_main segwave_options)
 target_compile_definitions(segwave_tests PRIVATE
-  SEGWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEGWAVE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  SEGWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEGWAVE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  SEGWAVE_PROGRAM="$<TARGET_FILE:segwave>")
+# test_bad_input.cpp runs the program itself.
+add_dependencies(segwave_tests segwave)
 gtest_discover_tests(segwave_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

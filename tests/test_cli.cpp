@@ -115,7 +115,9 @@ TEST(GridCommand, InvalidInputWritesNothingAndExitsNonZero) {
   EXPECT_EQ(rc, 1);
   EXPECT_FALSE(fs::exists(out_dir)) << "partial output written";
   const std::string e = err.str();
-  EXPECT_NE(e.find("segment 1, side 4 (South): type = \"wall\""), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.toml:15: segment[1].south.type = \"wall\": must be one of \"fixed\", \"match\""),
+            std::string::npos)
+      << e;
   // the first problem stops the TOML reading of that side only; the rest of the file is still checked
   EXPECT_NE(e.find("bad.toml:"), std::string::npos) << e;
 }

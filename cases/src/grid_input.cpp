@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 #include "segwave/core/error.hpp"
@@ -14,6 +15,12 @@ namespace {
 
 using grid::Point;
 using grid::Side;
+
+// True if every check passed; all are made (a braced list is evaluated in order, without
+// short-circuit), so that every problem is reported.
+bool all(std::initializer_list<bool> checks) {
+  return std::all_of(checks.begin(), checks.end(), [](bool ok) { return ok; });
+}
 
 std::string side_key(Side side) {
   std::string key(grid::side_name(side));
@@ -31,8 +38,8 @@ std::vector<Point> side_points(TomlTable& t, int np) {
   if (auto line = t.table("line")) {
     Point a, b;
     double ratio = 1.0;
-    const bool ok = line->require("from", a) & line->require("to", b) &
-                    (line->read("ratio", ratio, Bounds::positive()) || !line->has("ratio"));
+    const bool ok = all({line->require("from", a), line->require("to", b),
+                         line->read("ratio", ratio, Bounds::positive()) || !line->has("ratio")});
     if (ok && np > 0 && given == 1) {
       std::vector<double> s(static_cast<std::size_t>(np), 0.0);
       double d = 1.0;
@@ -52,8 +59,8 @@ std::vector<Point> side_points(TomlTable& t, int np) {
   if (auto arc = t.table("arc")) {
     Point c;
     double r = 0, a0 = 0, a1 = 0;
-    const bool ok = arc->require("center", c) & arc->require("radius", r, Bounds::positive()) &
-                    arc->require("start", a0) & arc->require("end", a1);  // degrees
+    const bool ok = all({arc->require("center", c), arc->require("radius", r, Bounds::positive()),
+                         arc->require("start", a0), arc->require("end", a1)});  // degrees
     if (ok && given == 1)
       for (int k = 0; k < np; ++k) {
         const double ang = (a0 + (a1 - a0) * k / (np - 1)) * std::numbers::pi / 180.0;
@@ -93,7 +100,7 @@ grid::GridSpec read_spec(TomlDocument& doc) {
     seg.number = static_cast<int>(s) + 1;
     seg.line = st.line();
     // The size first: IL and JL are the lengths of the side data made below.
-    bool sized = st.require("il", seg.il, IntBounds::at_least(3)) & st.require("jl", seg.jl, IntBounds::at_least(3));
+    bool sized = all({st.require("il", seg.il, IntBounds::at_least(3)), st.require("jl", seg.jl, IntBounds::at_least(3))});
     if (sized)
       if (const std::string m = grid::segment_size_problem(seg.il, seg.jl, memory.bytes, memory.source); !m.empty()) {
         st.problem("il", m);

@@ -57,6 +57,12 @@ TEST(TomlGuard, RejectsTheInputsThatBreakToml33) {
   expect_one(guard("s = \"\"\"\\\n\xc2\xa7\"\"\"\n"), {"g.toml:2:", "line-ending backslash"});
   expect_one(guard("s = \"\"\"\\  \t\xc2\xa7\"\"\"\n"), {"line-ending backslash"});
   expect_one(guard("s = \"\"\"\\\xc2\xa7\"\"\"\n"), {"backslash followed by a non-ASCII"});
+  // A '}' where an array expects a value: toml++ 3.3 asserts (parse_value, !is_value_terminator).
+  expect_one(guard("a = [1, }"), {"g.toml:1:", "'}' does not close the array"});
+  expect_one(guard("a = [\n# c\n}"), {"g.toml:3:", "'}' does not close"});
+  expect_one(guard("t = { a = 1 ]"), {"']' does not close the inline table"});
+  expect_one(guard("a = 1 }"), {"'}' does not close anything"});
+  EXPECT_TRUE(guard("a = [{ b = [1, 2] }, { c = \"]}\" }]\n[[t]]\nx = 1\n").empty());
   // Two quotes before the closing three belong to the string: what follows is outside.
   expect_one(guard("s = \"\"\"x\"\"\"\"\xc2\xa7\n"), {"non-ASCII character outside"});
   expect_one(guard("s = '''x'''''\xc2\xa7\n"), {"non-ASCII character outside"});

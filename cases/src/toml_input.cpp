@@ -351,14 +351,24 @@ class Guard {
         start_key(false);
         return;
       case ']':
-      case '}':
-        if (!stack_.empty()) {
-          if (stack_.back() == 'H' && c == ']' && at(k_ + 1) == ']' && header_array_) ++k_;
-          if (stack_.back() == 'H') in_key_ = false;
-          stack_.pop_back();
+      case '}': {
+        // A closing bracket must close the innermost open one: toml++ 3.3 asserts on a
+        // '}' where an array expects a value ("a = [1, }").
+        const char open = stack_.empty() ? '\0' : stack_.back();
+        if (c == '}' ? open != '{' : open != '[' && open != 'H') {
+          problem(std::string("'") + c + "' does not close " +
+                  (open == '\0'  ? std::string("anything")
+                   : open == '{' ? std::string("the inline table opened before it (a '}' was expected)")
+                                 : std::string("the array or table header opened before it (a ']' was expected)")));
+          k_ = t_.size();  // nothing after this can be scanned sensibly
+          return;
         }
+        if (open == 'H' && c == ']' && at(k_ + 1) == ']' && header_array_) ++k_;
+        if (open == 'H') in_key_ = false;
+        stack_.pop_back();
         ++k_;
         return;
+      }
       default:
         ++k_;
         return;

@@ -13,6 +13,18 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 option(SEGWAVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SEGWAVE_WERROR "Treat warnings as errors" OFF)
 option(SEGWAVE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SEGWAVE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; with ASan and UBSan)" OFF)
+
+if(SEGWAVE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SEGWAVE_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  # toml++ compiled into the project (header-only) instead of the shared library, so that
+  # the fuzzer instruments the parser behind the strict reader's guard, with its
+  # assertions on. The config file below keeps a target that already exists.
+  add_library(tomlplusplus::tomlplusplus INTERFACE IMPORTED)
+  target_compile_definitions(tomlplusplus::tomlplusplus INTERFACE TOML_HEADER_ONLY=1)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED COMPONENTS UMFPACK CHOLMOD)
@@ -34,6 +46,12 @@ if(SEGWAVE_SANITIZE)
   target_compile_options(segwave_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(segwave_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(SEGWAVE_FUZZ)
+  # Coverage for libFuzzer in every project library; the fuzz targets link its runtime.
+  target_compile_options(segwave_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(segwave_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(grid)
@@ -44,6 +62,9 @@ add_subdirectory(cases)
 
 enable_testing()
 add_subdirectory(tests)
+if(SEGWAVE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(SEGWAVE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -57,6 +57,12 @@ TEST(TomlGuard, RejectsTheInputsThatBreakToml33) {
   expect_one(guard("s = \"\"\"\\\n\xc2\xa7\"\"\"\n"), {"g.toml:2:", "line-ending backslash"});
   expect_one(guard("s = \"\"\"\\  \t\xc2\xa7\"\"\"\n"), {"line-ending backslash"});
   expect_one(guard("s = \"\"\"\\\xc2\xa7\"\"\"\n"), {"backslash followed by a non-ASCII"});
+  // A '}' where an array expects a value: toml++ 3.3 asserts (parse_value, !is_value_terminator).
+  expect_one(guard("a = [1, }"), {"g.toml:1:", "'}' does not close the array"});
+  expect_one(guard("a = [\n# c\n}"), {"g.toml:3:", "'}' does not close"});
+  expect_one(guard("t = { a = 1 ]"), {"']' does not close the inline table"});
+  expect_one(guard("a = 1 }"), {"'}' does not close anything"});
+  EXPECT_TRUE(guard("a = [{ b = [1, 2] }, { c = \"]}\" }]\n[[t]]\nx = 1\n").empty());
   // Two quotes before the closing three belong to the string: what follows is outside.
   expect_one(guard("s = \"\"\"x\"\"\"\"\xc2\xa7\n"), {"non-ASCII character outside"});
   expect_one(guard("s = '''x'''''\xc2\xa7\n"), {"non-ASCII character outside"});
@@ -340,8 +346,8 @@ TEST(TomlInput, SyntaxErrorsAndFilesThatAreNotTomlNameTheFile) {
   const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / "toml_input";
   fs::remove_all(dir);
   fs::create_directories(dir / "case.toml");
-  expect_one(problems_of([&] { TomlDocument::parse_file(dir / "case.toml"); }), {"case.toml: is a directory"});
-  expect_one(problems_of([&] { TomlDocument::parse_file(dir / "none.toml"); }), {"none.toml: cannot read"});
+  expect_one(problems_of([&] { TomlDocument::parse_file(dir / "case.toml"); }), {"case.toml: is a directory, not a TOML file"});
+  expect_one(problems_of([&] { TomlDocument::parse_file(dir / "none.toml"); }), {"none.toml: cannot read the TOML file: No such file or directory"});
   std::ofstream(dir / "ok.toml") << "a = 1.5\n";
   TomlDocument doc = TomlDocument::parse_file(dir / "ok.toml");
   double a = 0;

@@ -29,6 +29,78 @@ TEST(WaveMetrics, SinusoidGivesItsWavelengthTroughAndCrest) {
   EXPECT_NEAR(m.first_crest, A, 2e-6);
 }
 
+namespace {
+
+// Stations on [x0, x1] with the spacing varying by +-30 % (n + 1 stations).
+std::vector<double> stretched_stations(double x0, double x1, int n) {
+  std::vector<double> x;
+  const double w = 2 * std::numbers::pi * 7;  // whole cycles: the ends stay at x0 and x1
+  for (int j = 0; j <= n; ++j) {
+    const double s = static_cast<double>(j) / n;
+    x.push_back(x0 + (x1 - x0) * (s + 0.3 * std::sin(w * s) / w));
+  }
+  return x;
+}
+
+}  // namespace
+
+TEST(WaveMetrics, WavelengthMeasuresOfASinusoidOnNonUniformStations) {
+  // eta = A sin(k x + p) on 6.4 wavelengths, 30 stations per wavelength on average, the
+  // spacing varying by +-30 %. Each measure's error: crests (parabolic vertices) and
+  // crossings (linear interpolation) are in error by O(h^3) where the sine's second or
+  // third derivative vanishes (measured 1.0e-5 and 5e-6 wavelengths on the mean spacing
+  // over 4 and 5 waves; 3e-5 asserted); the fit is exact to round-off.
+  const double lambda = 0.41, A = 0.01, p = 0.4, k = 2 * std::numbers::pi / lambda;
+  const std::vector<double> x = stretched_stations(0.0, 6.4 * lambda, 192);
+  std::vector<double> eta;
+  for (const double xx : x) eta.push_back(A * std::sin(k * xx + p));
+  const WavelengthMeasures w = wavelength_measures(x, eta);
+  EXPECT_EQ(w.n_crests, 5);
+  EXPECT_EQ(w.n_same_sense, 6);
+  EXPECT_FALSE(w.up_crossings);  // sin(k x + 0.4) first crosses downwards
+  EXPECT_NEAR(w.crest_to_crest / lambda, 1.0, 3e-5);
+  EXPECT_NEAR(w.zero_crossing / lambda, 1.0, 3e-5);
+  EXPECT_NEAR(w.fitted / lambda, 1.0, 1e-9);
+  EXPECT_LT(w.fit_rms_residual, 1e-12);
+  // The fit's window runs from the first down-crossing to the last: five whole waves.
+  EXPECT_NEAR(w.fit_from, (std::numbers::pi - p) / k, 1e-4 * lambda);
+  EXPECT_NEAR(w.fit_to - w.fit_from, 5 * lambda, 1e-4 * lambda);
+}
+
+TEST(WaveMetrics, WavelengthMeasuresOfAnAsymmetricWaveCountWholeWaves) {
+  // A Stokes-like wave eta = A (cos t + e cos 2t), t = k x, e = 0.2: sharp crests (width
+  // 2 t* with cos t* = c* = (sqrt(1 + 8 e^2) - 1) / (4 e)) and flat troughs (2 pi - 2 t*).
+  // The profile starts just behind a crest and ends after the third up-crossing: crossings
+  // down, up, ..., up (6 crossings, 5 half-waves: 3 troughs, 2 crests), so the half-wave
+  // mean is 2 (3 lambda - 2 t* / k) / 5, 2.4 % long, while every whole-wave measure is
+  // exact up to the sampling error (60 stations per wavelength on average, +-30 %). Here
+  // eta'' does not vanish at the crossings: their linear interpolation is in error by
+  // O(h^2), about 6e-5 wavelengths on the two-wave mean (1e-4 asserted); the crests' by
+  // O(h^3) as for the sine.
+  const double lambda = 0.41, A = 0.01, e = 0.2, k = 2 * std::numbers::pi / lambda;
+  const double c_star = (std::sqrt(1 + 8 * e * e) - 1) / (4 * e), t_star = std::acos(c_star);
+  const std::vector<double> x = stretched_stations(0.05 * lambda, 3.1 * lambda, 183);
+  std::vector<double> eta;
+  for (const double xx : x) eta.push_back(A * (std::cos(k * xx) + e * std::cos(2 * k * xx)));
+  const WavelengthMeasures w = wavelength_measures(x, eta);
+  const double half_wave_exact = 2 * (3 * lambda - 2 * t_star / k) / 5;
+  EXPECT_GT(half_wave_exact / lambda - 1, 0.02);
+  EXPECT_NEAR(w.half_wave_mean / half_wave_exact, 1.0, 1e-4);
+  EXPECT_EQ(w.n_crests, 2);      // the crests at x = lambda and 2 lambda (the one at 3 lambda is cut)
+  EXPECT_EQ(w.n_same_sense, 3);  // down-crossings at t*, 2 pi + t*, 4 pi + t*
+  EXPECT_FALSE(w.up_crossings);
+  EXPECT_NEAR(w.crest_to_crest / lambda, 1.0, 3e-5);
+  EXPECT_NEAR(w.zero_crossing / lambda, 1.0, 1e-4);
+  // The fit carries the harmonics, so it is exact for this wave; a single sinusoid fitted
+  // over the same two waves would read 0.45 % long.
+  EXPECT_NEAR(w.fitted / lambda, 1.0, 1e-9);
+  EXPECT_LT(w.fit_rms_residual, 1e-12);
+  // wave_metrics reports the zero-crossing measure as its wavelength.
+  const WaveMetrics m = wave_metrics(x, eta);
+  EXPECT_EQ(m.wavelength, w.zero_crossing);
+  EXPECT_EQ(m.n_crossings, 6);
+}
+
 TEST(WaveMetrics, ComparisonAlignsOnTheFirstTrough) {
   const double lambda = 0.5, k = 2 * std::numbers::pi / lambda;
   std::vector<double> xc, ec, xm, em;
@@ -58,6 +130,15 @@ TEST(WaveMetrics, DuncanMeasuredProfile) {
   // is within 1 % of it (measured 40.95 cm from 5 crossings).
   EXPECT_NEAR(m.wavelength / (2 * std::numbers::pi * 0.64 / 9.81 * 100), 1.0, 0.01);
   EXPECT_EQ(m.n_crossings, 5);
+  // The profile starts in the first trough: 3 up-crossings (two whole waves), 2 crests.
+  // Each whole-wave measure is within 1.5 % of linear theory (crest-to-crest 41.28 cm,
+  // fitted 41.35 cm).
+  EXPECT_TRUE(m.wavelengths.up_crossings);
+  EXPECT_EQ(m.wavelengths.n_same_sense, 3);
+  EXPECT_EQ(m.wavelengths.n_crests, 2);
+  EXPECT_EQ(m.wavelength, m.wavelengths.zero_crossing);
+  EXPECT_NEAR(m.wavelengths.crest_to_crest / (2 * std::numbers::pi * 0.64 / 9.81 * 100), 1.0, 0.015);
+  EXPECT_NEAR(m.wavelengths.fitted / (2 * std::numbers::pi * 0.64 / 9.81 * 100), 1.0, 0.015);
   // The table's lowest and highest samples are -2.109 (x = 33.7) and 2.023 (x = 57.9);
   // the parabolic vertices lie just beyond them.
   EXPECT_NEAR(m.first_trough, -2.116, 0.005);

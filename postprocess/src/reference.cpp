@@ -48,6 +48,19 @@ nlohmann::json standing_wave_summary(const std::vector<double>& t, const std::ve
   return j;
 }
 
+nlohmann::json wavelengths_summary(const WavelengthMeasures& w) {
+  auto positive = [](double v) { return v > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"crest_to_crest", positive(w.crest_to_crest)},
+          {"crests", w.n_crests},
+          {"zero_crossing", positive(w.zero_crossing)},
+          {"crossing_sense", w.up_crossings ? "up" : "down"},
+          {"same_sense_crossings", w.n_same_sense},
+          {"fitted", positive(w.fitted)},
+          {"fit_window", {w.fit_from, w.fit_to}},
+          {"fit_rms_residual", w.fit_rms_residual},
+          {"half_wave_mean", w.half_wave_mean}};
+}
+
 nlohmann::json cylinder_summary(const Profile& w, double gravity, double speed, double linear_amplitude) {
   const double k0 = gravity / (speed * speed);
   nlohmann::json j;
@@ -61,6 +74,11 @@ nlohmann::json cylinder_summary(const Profile& w, double gravity, double speed, 
     j["fit_rms_residual"] = f.rms_residual;
   } catch (const Error&) {
     // fewer than 8 stations in the window: no measurement
+  }
+  try {
+    j["wavelengths"] = wavelengths_summary(wavelength_measures(w.x, w.eta));
+  } catch (const Error&) {
+    // less than one whole wave in the window
   }
   return j;
 }
@@ -94,13 +112,23 @@ nlohmann::json duncan_summary(const Profile& profile, const Profile& w, const st
     const auto m = wave_metrics(xm, em);
     const auto k = wave_metrics(w.x, w.eta);
     const auto cmp = compare_profiles(w.x, w.eta, xm, em);
-    j["measured"] = {{"wavelength", m.wavelength}, {"first_trough", m.first_trough}, {"first_crest", m.first_crest},
+    j["measured"] = {{"wavelength", m.wavelength}, {"wavelengths", wavelengths_summary(m.wavelengths)},
+                     {"first_trough", m.first_trough}, {"first_crest", m.first_crest},
                      {"first_trough_x", m.first_trough_x}};
-    j["computed"] = {{"wavelength", k.wavelength}, {"first_trough", k.first_trough}, {"first_crest", k.first_crest},
+    j["computed"] = {{"wavelength", k.wavelength}, {"wavelengths", wavelengths_summary(k.wavelengths)},
+                     {"first_trough", k.first_trough}, {"first_crest", k.first_crest},
                      {"first_trough_x", k.first_trough_x}, {"first_crest_x", k.first_crest_x}};
-    j["relative_difference"] = {{"wavelength", k.wavelength / m.wavelength - 1},
-                                {"first_trough", k.first_trough / m.first_trough - 1},
-                                {"first_crest", k.first_crest / m.first_crest - 1}};
+    auto relative = [](double computed, double measured) {
+      return computed > 0 && measured > 0 ? nlohmann::json(computed / measured - 1) : nlohmann::json(nullptr);
+    };
+    j["relative_difference"] = {
+        {"wavelength", k.wavelength / m.wavelength - 1},
+        {"wavelength_crest_to_crest", relative(k.wavelengths.crest_to_crest, m.wavelengths.crest_to_crest)},
+        {"wavelength_zero_crossing", relative(k.wavelengths.zero_crossing, m.wavelengths.zero_crossing)},
+        {"wavelength_fitted", relative(k.wavelengths.fitted, m.wavelengths.fitted)},
+        {"first_trough", k.first_trough / m.first_trough - 1},
+        {"first_crest", k.first_crest / m.first_crest - 1}};
+    j["wavelength_measure"] = "zero_crossing: mean spacing of same-sense zero crossings over whole waves";
     j["phase_alignment"] = "measured x = computed x + shift (first troughs coincide)";
     j["shift"] = cmp.shift;
     j["rms_difference"] = cmp.rms_difference;

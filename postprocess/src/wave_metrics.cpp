@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "segwave/core/error.hpp"
@@ -25,51 +26,66 @@ void parabolic_extremum(const std::vector<double>& x, const std::vector<double>&
   fe = c - b * b / (4 * a);
 }
 
-// Linear least squares on (cos kx, sin kx, 1, x - xm) for a fixed k: the 4 x 4 normal
-// equations by Gaussian elimination with partial pivoting. Returns the sum of squared
-// residuals; c gets the coefficients.
-double linear_fit(const std::vector<double>& x, const std::vector<double>& f, double k, double xm, double c[4]) {
-  double A[4][5] = {};
+// The basis of the fits: cos kx, sin kx, 1, x - xm, then cos m kx, sin m kx for the
+// harmonics m = 2 .. harmonics.
+constexpr int max_harmonics = 3;
+constexpr int max_basis = 2 + 2 * max_harmonics;
+int basis_size(int harmonics) { return 2 + 2 * harmonics; }
+void basis(double x, double k, double xm, int harmonics, double b[max_basis]) {
+  b[0] = std::cos(k * x), b[1] = std::sin(k * x), b[2] = 1.0, b[3] = x - xm;
+  for (int m = 2; m <= harmonics; ++m) b[2 * m] = std::cos(m * k * x), b[2 * m + 1] = std::sin(m * k * x);
+}
+
+// Linear least squares on the basis for a fixed k: the normal equations by Gaussian
+// elimination with partial pivoting. Returns the sum of squared residuals; c gets the
+// coefficients.
+double linear_fit(const std::vector<double>& x, const std::vector<double>& f, double k, double xm, int harmonics,
+                  double c[max_basis]) {
+  const int n = basis_size(harmonics);
+  double A[max_basis][max_basis + 1] = {};
+  double b[max_basis];
   for (std::size_t j = 0; j < x.size(); ++j) {
-    const double b[4] = {std::cos(k * x[j]), std::sin(k * x[j]), 1.0, x[j] - xm};
-    for (int r = 0; r < 4; ++r) {
-      for (int q = 0; q < 4; ++q) A[r][q] += b[r] * b[q];
-      A[r][4] += b[r] * f[j];
+    basis(x[j], k, xm, harmonics, b);
+    for (int r = 0; r < n; ++r) {
+      for (int q = 0; q < n; ++q) A[r][q] += b[r] * b[q];
+      A[r][n] += b[r] * f[j];
     }
   }
-  for (int col = 0; col < 4; ++col) {
+  for (int col = 0; col < n; ++col) {
     int piv = col;
-    for (int r = col + 1; r < 4; ++r)
+    for (int r = col + 1; r < n; ++r)
       if (std::abs(A[r][col]) > std::abs(A[piv][col])) piv = r;
-    for (int q = 0; q < 5; ++q) std::swap(A[col][q], A[piv][q]);
+    for (int q = 0; q <= n; ++q) std::swap(A[col][q], A[piv][q]);
     SEGWAVE_REQUIRE(A[col][col] != 0.0, "fit_sinusoid: singular normal equations (k = " << k << ")");
-    for (int r = col + 1; r < 4; ++r) {
+    for (int r = col + 1; r < n; ++r) {
       const double m = A[r][col] / A[col][col];
-      for (int q = col; q < 5; ++q) A[r][q] -= m * A[col][q];
+      for (int q = col; q <= n; ++q) A[r][q] -= m * A[col][q];
     }
   }
-  for (int r = 3; r >= 0; --r) {
-    double v = A[r][4];
-    for (int q = r + 1; q < 4; ++q) v -= A[r][q] * c[q];
+  for (int r = n - 1; r >= 0; --r) {
+    double v = A[r][n];
+    for (int q = r + 1; q < n; ++q) v -= A[r][q] * c[q];
     c[r] = v / A[r][r];
   }
   double ss = 0.0;
   for (std::size_t j = 0; j < x.size(); ++j) {
-    const double r = c[0] * std::cos(k * x[j]) + c[1] * std::sin(k * x[j]) + c[2] + c[3] * (x[j] - xm) - f[j];
+    basis(x[j], k, xm, harmonics, b);
+    double r = -f[j];
+    for (int q = 0; q < n; ++q) r += c[q] * b[q];
     ss += r * r;
   }
   return ss;
 }
 
-}  // namespace
-
-SinusoidFit fit_sinusoid(const std::vector<double>& x, const std::vector<double>& eta, double k_min, double k_max) {
+// The wavenumber in [k_min, k_max] of least residual of linear_fit (a scan of 400 values,
+// then golden-section refinement); c gets its coefficients, ss its sum of squares.
+double best_wavenumber(const std::vector<double>& x, const std::vector<double>& eta, double k_min, double k_max,
+                       int harmonics, double c[max_basis], double& ss) {
   SEGWAVE_REQUIRE(x.size() == eta.size() && x.size() >= 8,
                   "fit_sinusoid: need matching x and eta, 8 or more samples (got " << x.size() << ")");
   SEGWAVE_REQUIRE(k_min > 0 && k_max > k_min, "fit_sinusoid: need 0 < k_min < k_max (got " << k_min << ", " << k_max << ")");
   const double xm = 0.5 * (x.front() + x.back());
-  double c[4];
-  auto residual = [&](double k) { return linear_fit(x, eta, k, xm, c); };
+  auto residual = [&](double k) { return linear_fit(x, eta, k, xm, harmonics, c); };
   constexpr int n_scan = 400;
   double best_k = k_min, best = residual(k_min);
   for (int i = 1; i <= n_scan; ++i) {
@@ -89,9 +105,89 @@ SinusoidFit fit_sinusoid(const std::vector<double>& x, const std::vector<double>
       a = k1, k1 = k2, r1 = r2, k2 = a + g * (b - a), r2 = residual(k2);
     }
   }
+  const double k = 0.5 * (a + b);
+  ss = residual(k);  // also sets c
+  return k;
+}
+
+// The zero crossings downstream of x_from (linearly interpolated), their sense and the
+// index of the sample after each.
+struct Crossings {
+  std::vector<double> x;
+  std::vector<int> sense;  // -1 down-crossing, +1 up-crossing (in increasing x)
+  std::vector<std::size_t> after;
+};
+
+Crossings zero_crossings(const std::vector<double>& x, const std::vector<double>& eta, double x_from, double noise) {
+  SEGWAVE_REQUIRE(x.size() == eta.size() && x.size() >= 3, "wave_metrics: need matching x and eta, 3 or more points");
+  for (std::size_t k = 1; k < x.size(); ++k)
+    SEGWAVE_REQUIRE(x[k] > x[k - 1], "wave_metrics: x is not increasing at index " << k << " (x = " << x[k] << ")");
+  Crossings c;
+  for (std::size_t k = 1; k < x.size(); ++k) {
+    if (x[k - 1] < x_from) continue;
+    const double a = eta[k - 1], b = eta[k];
+    if ((a > 0) == (b > 0) || (std::abs(a) <= noise && std::abs(b) <= noise)) continue;
+    c.x.push_back(x[k - 1] + (x[k] - x[k - 1]) * a / (a - b));
+    c.sense.push_back(b > a ? 1 : -1);
+    c.after.push_back(k);
+  }
+  SEGWAVE_REQUIRE(c.x.size() >= 3, "wave_metrics: only " << c.x.size()
+                                                         << " zero crossings downstream; no wave train to measure");
+  return c;
+}
+
+// Index of the highest (Crest) or lowest (Trough) sample in [from, to).
+enum class Extremum { Trough, Crest };
+std::size_t extreme_sample(const std::vector<double>& eta, std::size_t from, std::size_t to, Extremum which) {
+  std::size_t best = from;
+  for (std::size_t k = from; k < to; ++k)
+    if (which == Extremum::Trough ? eta[k] < eta[best] : eta[k] > eta[best]) best = k;
+  return best;
+}
+
+WavelengthMeasures measures_of(const std::vector<double>& x, const std::vector<double>& eta, const Crossings& c) {
+  WavelengthMeasures w;
+  const std::size_t n = c.x.size();
+  w.half_wave_mean = 2.0 * (c.x.back() - c.x.front()) / static_cast<double>(n - 1);
+  // Same-sense crossings: the first one's sense.
+  w.up_crossings = c.sense.front() == 1;
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (c.sense[k] == c.sense.front()) ++w.n_same_sense, last = k;
+  if (w.n_same_sense >= 2) w.zero_crossing = (c.x[last] - c.x.front()) / (w.n_same_sense - 1);
+  // Crests: one between each up-crossing and the down-crossing that follows it.
+  std::vector<double> crests;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (c.sense[k] != 1 || c.sense[k + 1] != -1) continue;
+    double xe = 0, fe = 0;
+    parabolic_extremum(x, eta, extreme_sample(eta, c.after[k], c.after[k + 1], Extremum::Crest), xe, fe);
+    crests.push_back(xe);
+  }
+  w.n_crests = static_cast<int>(crests.size());
+  if (crests.size() >= 2) w.crest_to_crest = (crests.back() - crests.front()) / static_cast<double>(crests.size() - 1);
+  // The fit over whole waves, first crossing to the last of the same sense.
+  w.fit_from = c.x.front();
+  w.fit_to = c.x[last];
+  std::vector<double> xs, es;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (x[k] >= w.fit_from && x[k] <= w.fit_to) xs.push_back(x[k]), es.push_back(eta[k]);
+  if (w.zero_crossing > 0 && xs.size() >= 2 * static_cast<std::size_t>(max_basis)) {
+    // With the harmonics: a single sinusoid fitted to a Stokes-like wave over a few whole
+    // waves is biased in k by the second harmonic (0.45 % over two waves at e = 0.2).
+    const double k0 = 2 * std::numbers::pi / w.zero_crossing;
+    double coef[max_basis], ss = 0.0;
+    w.fitted = 2 * std::numbers::pi / best_wavenumber(xs, es, 0.7 * k0, 1.3 * k0, max_harmonics, coef, ss);
+    w.fit_rms_residual = std::sqrt(ss / static_cast<double>(xs.size()));
+  }
+  return w;
+}
+
+}  // namespace
+
+SinusoidFit fit_sinusoid(const std::vector<double>& x, const std::vector<double>& eta, double k_min, double k_max) {
+  double c[max_basis], ss = 0.0;
   SinusoidFit fit;
-  fit.wavenumber = 0.5 * (a + b);
-  const double ss = residual(fit.wavenumber);  // also sets c
+  fit.wavenumber = best_wavenumber(x, eta, k_min, k_max, 1, c, ss);
   // c0 cos kx + c1 sin kx = A sin(kx + p): A cos p = c1, A sin p = c0.
   fit.amplitude = std::hypot(c[0], c[1]);
   fit.phase = std::atan2(c[0], c[1]);
@@ -101,44 +197,30 @@ SinusoidFit fit_sinusoid(const std::vector<double>& x, const std::vector<double>
   return fit;
 }
 
+WavelengthMeasures wavelength_measures(const std::vector<double>& x, const std::vector<double>& eta, double x_from,
+                                       double noise) {
+  return measures_of(x, eta, zero_crossings(x, eta, x_from, noise));
+}
+
 WaveMetrics wave_metrics(const std::vector<double>& x, const std::vector<double>& eta, double x_from, double noise) {
-  SEGWAVE_REQUIRE(x.size() == eta.size() && x.size() >= 3, "wave_metrics: need matching x and eta, 3 or more points");
-  for (std::size_t k = 1; k < x.size(); ++k)
-    SEGWAVE_REQUIRE(x[k] > x[k - 1], "wave_metrics: x is not increasing at index " << k << " (x = " << x[k] << ")");
-  std::vector<double> cross;
-  std::vector<int> kind;  // -1 down-crossing, +1 up-crossing
-  std::vector<std::size_t> after;
-  for (std::size_t k = 1; k < x.size(); ++k) {
-    if (x[k - 1] < x_from) continue;
-    const double a = eta[k - 1], b = eta[k];
-    if ((a > 0) == (b > 0) || (std::abs(a) <= noise && std::abs(b) <= noise)) continue;
-    cross.push_back(x[k - 1] + (x[k] - x[k - 1]) * a / (a - b));
-    kind.push_back(b > a ? 1 : -1);
-    after.push_back(k);
-  }
-  SEGWAVE_REQUIRE(cross.size() >= 3, "wave_metrics: only " << cross.size()
-                                                           << " zero crossings downstream; no wave train to measure");
+  const Crossings c = zero_crossings(x, eta, x_from, noise);
   WaveMetrics m;
-  m.n_crossings = static_cast<int>(cross.size());
-  m.wavelength = 2.0 * (cross.back() - cross.front()) / static_cast<double>(cross.size() - 1);
+  m.n_crossings = static_cast<int>(c.x.size());
+  m.wavelengths = measures_of(x, eta, c);
+  m.wavelength = m.wavelengths.zero_crossing;
   // First trough: the lowest point downstream of x_from before the first up-crossing
   // (the surface behind a body first dips); first crest: the highest point between that
   // up-crossing and the next down-crossing.
   std::size_t u = 0;
-  while (u < kind.size() && kind[u] != 1) ++u;
-  SEGWAVE_REQUIRE(u < kind.size(), "wave_metrics: no up-crossing downstream of x = " << x_from);
-  enum class Extremum { Trough, Crest };
-  auto extremum = [&](std::size_t from, std::size_t to, Extremum which, double& xe, double& fe) {
-    std::size_t best = from;
-    for (std::size_t k = from; k < to; ++k)
-      if (which == Extremum::Trough ? eta[k] < eta[best] : eta[k] > eta[best]) best = k;
-    parabolic_extremum(x, eta, best, xe, fe);
-  };
+  while (u < c.sense.size() && c.sense[u] != 1) ++u;
+  SEGWAVE_REQUIRE(u < c.sense.size(), "wave_metrics: no up-crossing downstream of x = " << x_from);
   std::size_t start = 0;
   while (start < x.size() && x[start] < x_from) ++start;
-  extremum(start, after[u], Extremum::Trough, m.first_trough_x, m.first_trough);
-  const std::size_t crest_end = u + 1 < after.size() ? after[u + 1] : x.size();
-  extremum(after[u], crest_end, Extremum::Crest, m.first_crest_x, m.first_crest);
+  parabolic_extremum(x, eta, extreme_sample(eta, start, c.after[u], Extremum::Trough), m.first_trough_x,
+                     m.first_trough);
+  const std::size_t crest_end = u + 1 < c.after.size() ? c.after[u + 1] : x.size();
+  parabolic_extremum(x, eta, extreme_sample(eta, c.after[u], crest_end, Extremum::Crest), m.first_crest_x,
+                     m.first_crest);
   return m;
 }
 

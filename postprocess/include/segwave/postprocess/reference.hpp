@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "segwave/postprocess/wave_metrics.hpp"
+
 namespace segwave::postprocess {
 
 /// A surface profile eta(x), x increasing.
@@ -31,11 +33,18 @@ double cylinder_wave_amplitude(double gravity, double speed, double radius, doub
 nlohmann::json standing_wave_summary(const std::vector<double>& t, const std::vector<double>& eta,
                                      double linear_period);
 
+/// The three wavelength measures of a train (WavelengthMeasures) as a summary entry:
+/// "crest_to_crest", "crests", "zero_crossing", "crossing_sense" ("up" or "down"),
+/// "same_sense_crossings", "fitted", "fit_window" [from, to], "fit_rms_residual",
+/// "half_wave_mean"; a measure without enough features is null.
+nlohmann::json wavelengths_summary(const WavelengthMeasures& w);
+
 /// A cylinder's train in the window against linear theory: "linear_amplitude",
 /// "linear_wavelength" and, from a least-squares sinusoid with a mean level and a slope
 /// (wavenumber within 0.7 to 1.3 k0, fit_sinusoid), "downstream_amplitude",
-/// "amplitude_relative_difference", "wavelength", "fit_rms_residual" (absent with fewer
-/// than 8 stations in the window). Half the largest crest-to-trough height would be biased
+/// "amplitude_relative_difference", "wavelength" (2 pi / k of that fit), "fit_rms_residual" (absent with fewer
+/// than 8 stations in the window), and "wavelengths" (wavelengths_summary over the window;
+/// absent with less than one whole wave there). Half the largest crest-to-trough height would be biased
 /// high by any noise or modulation of the train.
 nlohmann::json cylinder_summary(const Profile& in_window, double gravity, double speed, double linear_amplitude);
 
@@ -50,7 +59,10 @@ nlohmann::json train_summary(const Profile& in_window, double gravity, double sp
 /// columns in data_unit metres (0.01 for cm) and '#' comments. Wave figures of both (the
 /// computed one inside the window: behind the body's bow wave, ahead of the beach), the
 /// shift that aligns the first troughs, the differences at the measured stations:
-/// "data", "measured", "computed", "relative_difference", "phase_alignment", "shift",
+/// "data", "measured", "computed" (each with "wavelength", the zero-crossing measure, and
+/// "wavelengths", all three), "relative_difference" (of "wavelength" and of each measure:
+/// "wavelength_crest_to_crest", "wavelength_zero_crossing", "wavelength_fitted"),
+/// "wavelength_measure", "phase_alignment", "shift",
 /// "rms_difference", "max_difference", "compared_points"; "error" instead when there is
 /// no train to compare. Writes dir/duncan_profile.csv (x_shifted, eta: the whole computed
 /// profile, aligned).

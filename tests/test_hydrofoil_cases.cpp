@@ -112,7 +112,7 @@ TEST(TranslatingHydrofoilCase, ResumedLiftingRunEqualsTheUninterruptedRun) {
 
 TEST(DuncanCase, CutDownRunAgainstTheMeasuredProfile) {
   // The coarse grid of the resolution study to 8 s (the full case: the medium grid to
-  // 12 s). Tolerances the full case beats (docs/validation.md: wavelength -11.1 %, first
+  // 12 s). Tolerances the full case beats (docs/validation.md: wavelength (zero-crossing) -9.7 %, first
   // trough -13.6 %, first wave height -6.9 % against Duncan's measurement); the coarse
   // grid at 8 s gives wavelength -8.8 %, first trough +12.2 %, wave height -2.2 % (its
   // train is not yet steady near the end of the window, and its first trough is deeper).

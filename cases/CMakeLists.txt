@@ -4,7 +4,24 @@ file(GLOB segwave_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 list(REMOVE_ITEM segwave_app_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(segwave_app ${segwave_app_sources})
 add_library(segwave::app ALIAS segwave_app)
-target_include_directories(segwave_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(segwave_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# segwave --version: the project version and the git commit at configure time.
+set(SEGWAVE_GIT_COMMIT "")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE _commit OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc ERROR_QUIET)
+  if(_rc EQUAL 0)
+    set(SEGWAVE_GIT_COMMIT ${_commit})
+    execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      OUTPUT_VARIABLE _changes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(NOT _changes STREQUAL "")
+      string(APPEND SEGWAVE_GIT_COMMIT "-dirty")
+    endif()
+  endif()
+endif()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/segwave_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/segwave_version.hpp @ONLY)
 target_link_libraries(segwave_app PUBLIC segwave::grid segwave::coupling segwave::flow segwave::postprocess segwave::linear CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus segwave_options)
 

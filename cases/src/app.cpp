@@ -6,6 +6,7 @@
 #include "plot_command.hpp"
 #include "run_command.hpp"
 #include "segwave/core/error.hpp"
+#include "segwave_version.hpp"
 
 namespace segwave::app {
 
@@ -20,7 +21,8 @@ void echo_options(const CLI::App& sub, std::ostream& out) {
 }
 
 int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  CLI::App app{"segwave: segmented boundary-fitted grids and free-surface potential flow"};
+  CLI::App app{"segwave: segmented boundary-fitted grids and free-surface potential flow", "segwave"};
+  app.set_version_flag("--version", version_string(), "Print the version (and the git commit it was built from)");
   app.require_subcommand(1, 1);
   std::vector<Subcommand> subs;
   subs.push_back(add_grid_command(app));
@@ -32,10 +34,12 @@ int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::os
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);
+  } catch (const CLI::CallForVersion& e) {
+    out << e.what() << "\n";
+    return 0;
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) {  // --help, on the program or on a subcommand
-      const auto parsed = app.get_subcommands();
-      out << (parsed.empty() ? app.help() : parsed.front()->help());
+    if (e.get_exit_code() == 0) {  // --help, on the program or on a subcommand (help() goes to the subcommand)
+      out << app.help();
       return 0;
     }
     err << "segwave: " << e.what() << "\n";

@@ -1,13 +1,19 @@
 // segwave grid: generate a segmented grid from a deck, a TOML case or a restart file.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <memory>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "grid_generation.hpp"
 #include "grid_input.hpp"
+#include "progress_line.hpp"
 #include "segment_blocks.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/deck.hpp"
@@ -17,6 +23,7 @@
 #include "segwave/grid/plot3d.hpp"
 #include "segwave/grid/quality.hpp"
 #include "segwave/grid/restart.hpp"
+#include "segwave/postprocess/cgns.hpp"
 #include "segwave/postprocess/vtk.hpp"
 
 namespace segwave::app {
@@ -48,6 +55,20 @@ nlohmann::json figures_json(const QualityFigures& q) {
           {"max_skew_at_fixed_sides_deg", q.max_boundary_skew_deg}};
 }
 
+// "iteration 37/200  max change 4.2e-06 (to 1e-09)  [#######.............]  12 s": the bar is
+// the share of the way from the first change down to the tolerance, on a log scale.
+std::string generation_progress(int iteration, int limit, double change, double first, double target,
+                                double seconds) {
+  const double span = std::log(first / target), done = std::log(first / change);
+  const double fraction = span > 0 && std::isfinite(done) ? std::clamp(done / span, 0.0, 1.0) : 0.0;
+  const int width = 20, filled = static_cast<int>(std::lround(fraction * width));
+  std::ostringstream t;
+  t << "iteration " << iteration << "/" << limit << "  max change " << std::scientific << std::setprecision(1)
+    << change << " (to " << std::setprecision(0) << target << ")  [" << std::string(filled, '#')
+    << std::string(width - filled, '.') << "]  " << std::fixed << std::setprecision(0) << seconds << " s";
+  return t.str();
+}
+
 std::vector<postprocess::StructuredBlock> vtk_blocks(const Linking& L, const Coordinates& xy) {
   // point kinds: 0 fixed, 1 interior, 2 irregular, -1 ghost
   return segment_blocks(L, xy, "point_kind",
@@ -74,29 +95,42 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
     SEGWAVE_REQUIRE(!opt.input.empty(), "give an input file (deck or .toml) or --restart <file>");
     spec = read_grid_input(opt.input);
   }
-  const Linking linking = Linking::build(spec);
+  GeneratedGrid g = prepare_grid(std::move(spec), warm);
+  const Linking& linking = g.linking;
+  const Coordinates& xy = g.xy;
   out << "segments " << linking.n_segments() << ", points " << linking.n_points() << " (free " << linking.n_free()
       << "), cells " << linking.cells().size() << ", irregular junctions " << linking.junction_polygons().size()
       << "\n";
 
-  // 2. Initial grid and generation.
-  Coordinates xy = initial_coordinates(spec, linking);
-  if (!warm.empty()) coordinates_from_blocks(linking, warm, xy);
-  if (auto problems = orientation_problems(spec, linking, xy); !problems.empty())
-    throw InputError(spec.source, std::move(problems));
+  // 2. Generation.
   GenerationOptions go;
   SEGWAVE_REQUIRE(opt.solver == "fast" || opt.solver == "sor",
                   "--solver " << opt.solver << ": use 'fast' or 'sor'");
   go.solver = opt.solver == "sor" ? SolverKind::Sor : SolverKind::PicardLu;
   go.tolerance = opt.tolerance;
   go.max_iterations = opt.max_iterations;
-  go.sor = spec.sor;
-  go.log = &out;
+  go.sor = g.spec.sor;
   go.log_every = opt.log_every > 0 ? opt.log_every : (go.solver == SolverKind::Sor ? 10 : 1);
-  const ControlSet control = opt.no_control ? laplace_control(linking) : control_functions(spec, linking, xy);
   out << "convergence record (" << opt.solver << "): iteration, max change, max relative change\n";
-  EllipticGenerator generator(linking);
-  const GenerationResult res = generator.generate(control, xy, go);
+  // Progress on stderr for generations longer than a second; the record goes to out around it.
+  ProgressLine bar(err);
+  go.log = &bar.log(out);
+  const bool relative_test = go.solver == SolverKind::Sor && !go.sor_absolute_test;
+  const int limit = go.solver == SolverKind::Sor ? go.sor.max_iterations : go.max_iterations;
+  const double target = relative_test ? go.sor.e2 : go.tolerance;
+  const auto started = std::chrono::steady_clock::now();
+  double first_change = -1.0;
+  std::string last_text;
+  go.progress = [&](const IterationRecord& r) {
+    const double change = relative_test ? r.max_relative_change : r.max_change;
+    if (first_change < 0) first_change = change;
+    last_text = generation_progress(r.iteration, limit, change, first_change, target,
+                                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    bar.update(last_text);
+  };
+  const GenerationResult& res = generate_grid(g, go, opt.no_control);
+  bar.update(last_text, true);
+  bar.finish();
   out << (res.converged ? "converged" : "NOT converged") << " after " << res.iterations << " iterations in "
       << std::setprecision(3) << res.seconds << " s\n";
   if (!res.converged)
@@ -104,7 +138,7 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
            "(restart from it to continue)\n";
 
   // 3. Quality; a folded grid is a failure, written aside for inspection only.
-  const GridQuality q = grid_quality(spec, linking, xy);
+  const GridQuality q = grid_quality(g.spec, linking, xy);
   fs::create_directories(opt.out);
   if (q.folded()) {
     write_plot3d(fs::path(opt.out) / "folded.xyz", grid_blocks(linking, xy));
@@ -122,7 +156,8 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
   const fs::path dir(opt.out);
   write_plot3d(dir / "grid.xyz", grid_blocks(linking, xy));
   postprocess::write_vtm(dir, "grid", vtk_blocks(linking, xy));
-  write_restart(dir / "restart.sgw", spec, linking, xy);
+  postprocess::write_cgns(dir / "grid.cgns", g.spec, linking, xy, {{}, {}, {postprocess::point_kind_field(linking)}});
+  write_restart(dir / "restart.sgw", g.spec, linking, xy);
   nlohmann::json j;
   j["input"] = opt.restart.empty() ? opt.input : opt.restart;
   j["solver"] = opt.solver;
@@ -148,6 +183,7 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
       conv << r.iteration << ',' << r.max_change << ',' << r.max_relative_change << ',' << r.refactorised << '\n';
   }
   out << "wrote " << (dir / "grid.xyz").string() << ", " << (dir / "grid.vtm").string() << ", "
+      << (dir / "grid.cgns").string() << ", "
       << (dir / "quality.json").string() << ", " << (dir / "restart.sgw").string() << "\n";
   return 0;
 }
@@ -162,7 +198,8 @@ Subcommand add_grid_command(CLI::App& parent) {
       "  segwave grid deck.inp --out dir            INMESH card deck, initial run (INT = 0)\n"
       "  segwave grid case.toml --out dir           TOML case file (docs/grid.md)\n"
       "  segwave grid --restart dir/restart.sgw [mods.inp] --out dir2   restart run, cards (1) and (5)\n"
-      "Writes grid.xyz (Plot3D), grid.vtm (ParaView), quality.json, convergence.csv, restart.sgw.");
+      "Writes grid.xyz (Plot3D), grid.vtm (ParaView), grid.cgns (CGNS, docs/interop.md), quality.json,\n"
+      "convergence.csv, restart.sgw.");
   sub->add_option("input", opt->input, "deck or .toml case (with --restart: the INT = 1 deck of cards (5))");
   sub->add_option("--restart", opt->restart, "restart file of an earlier run (its mesh is the initial guess)");
   sub->add_option("--out", opt->out, "output directory")->required();

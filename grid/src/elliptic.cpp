@@ -73,6 +73,7 @@ double now_seconds() {
 }
 
 void log_line(const GenerationOptions& o, const IterationRecord& r, bool last) {
+  if (o.progress) o.progress(r);
   if (!o.log) return;
   if (r.iteration > 10 && r.iteration % std::max(o.log_every, 1) != 0 && !last) return;
   *o.log << std::setw(8) << r.iteration << std::scientific << std::setprecision(3) << std::setw(14) << r.max_change

@@ -12,6 +12,7 @@
 /// Fixed points are never written. Both solvers solve the same discrete equations, so
 /// they reach the same grid.
 #include <chrono>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <vector>
@@ -71,6 +72,10 @@ struct GenerationOptions {
   int anderson_depth = 4;
   std::ostream* log = nullptr;  ///< convergence record, one line per logged iteration
   int log_every = 1;            ///< log iterations 1..10 and every log_every-th after
+  /// Called after every iteration with its record (progress displays, callbacks of the
+  /// Python module). An exception it throws ends the generation and propagates; xy then
+  /// holds that iteration's grid.
+  std::function<void(const IterationRecord&)> progress;
 };
 
 struct GenerationResult {

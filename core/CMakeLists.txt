@@ -1,5 +1,5 @@
 # segwave::core -- what every library shares: the error types and the checks that throw
-# them, and atomic file output.
+# them, atomic file output, and the three-point differences on non-uniform abscissae.
 add_library(segwave_core src/atomic_file.cpp)
 add_library(segwave::core ALIAS segwave_core)
 target_include_directories(segwave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

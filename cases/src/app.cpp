@@ -23,6 +23,7 @@ int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::os
   app.require_subcommand(1, 1);
   std::vector<Subcommand> subs;
   subs.push_back(add_grid_command(app));
+  subs.push_back(add_body_grid_command(app));
   subs.push_back(add_distribute_command(app));
   subs.push_back(add_algebraic_command(app));
   subs.push_back(add_run_command(app));

@@ -20,6 +20,7 @@ struct Subcommand {
 
 Subcommand add_grid_command(CLI::App& parent);
 Subcommand add_distribute_command(CLI::App& parent);
+Subcommand add_body_grid_command(CLI::App& parent);
 
 /// Runs `segwave <args...>` (argv[0] excluded), writing to out/err; returns the exit status.
 int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

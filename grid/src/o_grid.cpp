@@ -8,6 +8,7 @@
 
 #include "segwave/core/error.hpp"
 #include "segwave/grid/distribution.hpp"
+#include "segwave/grid/layers.hpp"
 
 namespace segwave::grid {
 namespace {

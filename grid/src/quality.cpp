@@ -32,7 +32,10 @@ void add_cell(const double* x, const double* y, int orientation, const std::stri
       acc.q.min_jacobian = jac;
       acc.q.worst_cell = where;
     }
-    acc.q.min_scaled_jacobian = std::min(acc.q.min_scaled_jacobian, sine);
+    if (sine < acc.q.min_scaled_jacobian) {
+      acc.q.min_scaled_jacobian = sine;
+      acc.q.worst_scaled_cell = where;
+    }
     acc.q.max_skew_deg = std::max(acc.q.max_skew_deg, std::abs(90.0 - std::acos(std::clamp(cosine, -1.0, 1.0)) * kDeg));
     if (!(jac > 0)) folded = true;
   }
@@ -148,6 +151,40 @@ GridQuality grid_quality(const GridSpec& spec, const Linking& linking, const Coo
   finish(all);
   gq.overall = all.q;
   return gq;
+}
+
+QualityFigures row_band_quality(const Linking& linking, const Coordinates& xy, std::span<const int> segments,
+                                int j_begin, int j_end, int orientation) {
+  Acc acc;
+  std::vector<double> sx, sy;
+  for (int s : segments) {
+    segment_coordinates(linking, xy, s, sx, sy);
+    const int il = linking.il(s), jl = linking.jl(s);
+    auto at = [&](int i, int j) { return static_cast<std::size_t>(j * il + i); };
+    for (int j = std::max(j_begin, 0); j < std::min(j_end, jl - 1); ++j)
+      for (int i = 0; i + 1 < il; ++i) {
+        if (linking.global(s, i, j) < 0 || linking.global(s, i + 1, j) < 0 || linking.global(s, i + 1, j + 1) < 0 ||
+            linking.global(s, i, j + 1) < 0)
+          continue;
+        const std::size_t id[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
+        double x[4], y[4];
+        for (int k = 0; k < 4; ++k) x[k] = sx[id[k]], y[k] = sy[id[k]];
+        add_cell(x, y, orientation,
+                 "segment " + std::to_string(s + 1) + ", cell (" + std::to_string(i + 1) + ", " + std::to_string(j + 1) + ")",
+                 acc);
+      }
+    if (j_begin != 0) continue;
+    for (int i = 1; i + 1 < il; ++i) {  // the lines leaving the South side against its tangent
+      const double tx = sx[at(i + 1, 0)] - sx[at(i - 1, 0)], ty = sy[at(i + 1, 0)] - sy[at(i - 1, 0)];
+      const double nx = sx[at(i, 1)] - sx[at(i, 0)], ny = sy[at(i, 1)] - sy[at(i, 0)];
+      const double lt = std::hypot(tx, ty), ln = std::hypot(nx, ny);
+      if (lt <= 0 || ln <= 0) continue;
+      const double ang = std::acos(std::clamp((tx * nx + ty * ny) / (lt * ln), -1.0, 1.0)) * kDeg;
+      acc.q.max_boundary_skew_deg = std::max(acc.q.max_boundary_skew_deg, std::abs(90.0 - ang));
+    }
+  }
+  finish(acc);
+  return acc.q;
 }
 
 bool has_folded_cell(const Linking& linking, const Coordinates& xy, int orientation) {

@@ -1,8 +1,5 @@
 #pragma once
-/// Generated grids and the steady O-grid builder.
-///
-/// GeneratedGrid holds a grid a solver runs on: its spec, linking, coordinates and the control
-/// functions for which the coordinates solve the elliptic generator's equations.
+/// The steady O-grid builder.
 ///
 /// The O-grid about a closed body is one segment: the body on South (i = 1 at the trailing
 /// edge), a far-field circle on North, East matched to West (the self-matched cut line i = 1
@@ -17,23 +14,10 @@
 ///    growth, radial points split in proportion to log(radius).
 #include <vector>
 
-#include "segwave/grid/coordinates.hpp"
-#include "segwave/grid/elliptic.hpp"
-#include "segwave/grid/layers.hpp"
-#include "segwave/grid/linking.hpp"
+#include "segwave/grid/generated_grid.hpp"
 #include "segwave/grid/spec.hpp"
 
 namespace segwave::grid {
-
-/// A generated segmented grid. The linking refers to nothing outside (it is a value); the
-/// control has one entry per segment of the spec.
-struct GeneratedGrid {
-  GridSpec spec;
-  Linking linking;
-  Coordinates xy;
-  ControlSet control;           ///< xy is a fixed point of EllipticGenerator::generate with it
-  GenerationResult generation;  ///< the generator's last call
-};
 
 struct OGrid {
   GeneratedGrid grid;

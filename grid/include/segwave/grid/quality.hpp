@@ -6,6 +6,7 @@
 /// counter-clockwise (i, j) order, times the grid's orientation sign (+1 when the
 /// total signed area is positive), so a valid grid has every corner Jacobian > 0 and a
 /// fold is any corner <= 0. The junction polygons (N != 4) are checked for orientation too.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct QualityFigures {
   int n_cells = 0;
   int n_folded = 0;                     ///< cells with a corner Jacobian <= 0
   std::string worst_cell;               ///< "segment s, cell (i, j)" of the minimum Jacobian
+  std::string worst_scaled_cell;        ///< "segment s, cell (i, j)" of the minimum scaled Jacobian
 };
 
 struct GridQuality {
@@ -35,6 +37,13 @@ struct GridQuality {
 };
 
 GridQuality grid_quality(const GridSpec& spec, const Linking& linking, const Coordinates& xy);
+
+/// Figures over a band of rows: the cells (i, j) with j_begin <= j < j_end (a cell spans rows
+/// j and j + 1) of each segment in `segments` (0-based), cells with a ghost corner skipped.
+/// max_boundary_skew_deg is taken at the segments' South sides when j_begin == 0 (else 0);
+/// max_growth_ratio is not evaluated (1). orientation: GridQuality::orientation of the grid.
+QualityFigures row_band_quality(const Linking& linking, const Coordinates& xy, std::span<const int> segments,
+                                int j_begin, int j_end, int orientation);
 
 /// Fast fold test for every regeneration of a time step: true if some unique cell has a
 /// corner Jacobian of the sign opposite to `orientation` (or zero). No allocation.

@@ -129,36 +129,28 @@ struct LaplaceSolver::Cholmod {
   }
 };
 
-SideConditions all_neumann(const Linking& linking) {
-  SideConditions c(static_cast<std::size_t>(linking.n_segments()));
-  for (auto& s : c) s.fill(BcType::Neumann);
-  return c;
-}
-
 LaplaceSolver::~LaplaceSolver() = default;
 LaplaceSolver::LaplaceSolver(LaplaceSolver&&) noexcept = default;
 LaplaceSolver& LaplaceSolver::operator=(LaplaceSolver&&) noexcept = default;
 
-LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, std::vector<WakeCut> cuts)
+LaplaceSolver::LaplaceSolver(const Linking& linking, BoundaryConditions conditions, std::vector<grid::SideRef> cuts)
     : linking_(&linking), conditions_(std::move(conditions)), cuts_(std::move(cuts)) {
   const Linking& L = linking;
   const int np = L.n_points();
-  SEGWAVE_REQUIRE(static_cast<int>(conditions_.size()) == L.n_segments(),
-                  "flow: side conditions for " << conditions_.size() << " segments, the grid has " << L.n_segments());
+  SEGWAVE_REQUIRE(conditions_.n_segments() == L.n_segments(), "flow: side conditions for " << conditions_.n_segments()
+                                                                 << " segments, the grid has " << L.n_segments());
 
   // Fixed sides: which side each boundary edge lies on; Dirichlet points.
-  std::unordered_map<std::uint64_t, std::pair<int, Side>> side_of_edge;
+  std::unordered_map<std::uint64_t, grid::SideRef> side_of_edge;
   std::vector<char> dirichlet(static_cast<std::size_t>(np), 0);
   bool any_dirichlet = false;
   for (int s = 0; s < L.n_segments(); ++s)
     for (Side side : grid::all_sides) {
-      // A side is fixed when every point on it is a fixed point.
-      const auto pts = L.side_points(s, side, 0);
-      bool fixed = !pts.empty();
-      for (int g : pts) fixed = fixed && g >= 0 && L.kind(g) == grid::PointKind::Fixed;
-      if (!fixed) continue;
-      for (std::size_t k = 0; k + 1 < pts.size(); ++k) side_of_edge.emplace(edge_key(pts[k], pts[k + 1]), std::pair{s, side});
-      if (conditions_[s][grid::side_index(side)] == BcType::Dirichlet) {
+      const grid::SideRef ref{s, side};
+      if (!L.is_fixed(ref)) continue;
+      const auto pts = L.side_points(ref, 0);
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) side_of_edge.emplace(edge_key(pts[k], pts[k + 1]), ref);
+      if (conditions_[ref].dirichlet()) {
         for (int g : pts) dirichlet[g] = 1;
         any_dirichlet = true;
       }
@@ -205,8 +197,8 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
         SEGWAVE_REQUIRE(it != side_of_edge.end(),
                         "flow: boundary edge between points " << a << " and " << b << " lies on no fixed side");
         BoundaryEdge edge;
-        edge.a = a, edge.b = b, edge.segment = it->second.first, edge.side = it->second.second;
-        edge.type = conditions_[edge.segment][grid::side_index(edge.side)];
+        edge.a = a, edge.b = b, edge.side = it->second;
+        edge.condition = conditions_[edge.side];
         edges_.push_back(edge);
         edge_element_.push_back(e);
       }
@@ -216,12 +208,12 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
   // Cuts: B-side elements and their shifted nodes.
   std::vector<std::unordered_map<int, int>> cut_k(cuts_.size());
   for (std::size_t c = 0; c < cuts_.size(); ++c) {
-    const WakeCut& cut = cuts_[c];
+    const grid::SideRef& cut = cuts_[c];
     SEGWAVE_REQUIRE(cut.segment >= 0 && cut.segment < L.n_segments(), "flow: wake cut on segment " << cut.segment + 1
                                                                       << " of " << L.n_segments());
-    cut_points_.push_back(L.side_points(cut.segment, cut.side, 1));
+    cut_points_.push_back(L.side_points(cut, 1));
     for (std::size_t k = 0; k < cut_points_[c].size(); ++k) cut_k[c][cut_points_[c][k]] = static_cast<int>(k);
-    const auto d0 = L.side_points(cut.segment, cut.side, 0), d2 = L.side_points(cut.segment, cut.side, 2);
+    const auto d0 = L.side_points(cut, 0), d2 = L.side_points(cut, 2);
     const std::unordered_set<int> s0(d0.begin(), d0.end()), s2(d2.begin(), d2.end());
     for (int e = 0; e < static_cast<int>(L.cells().size()); ++e) {
       const Element& el = elements_[e];
@@ -298,11 +290,9 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
   // Symbolic analysis (fill-reducing ordering) once per topology.
   std::fill(static_cast<double*>(chol_->A->x), static_cast<double*>(chol_->A->x) + nnz, 0.0);
   for (int c = 0; c < n_unknowns_; ++c) static_cast<double*>(chol_->A->x)[Ap[c]] = 1.0;  // diagonal first in column
-  // Simplicial factorisation below 5e4 unknowns, supernodal above. Measured: free-surface
-  // tank grids (bench_free_surface), assembly + factorisation per stage 9.5 -> 2.9 ms at
-  // 5e3 points, 49 -> 21 ms at 2e4; O-grids (bench_flow) factorisation 20-28 -> 10 ms at
-  // 1e4, 87-127 -> 105 ms at 4e4, but 230-350 -> 649 ms at 1e5: the supernodal path pays
-  // for its small dense blocks and OpenMP synchronisation only on small grids.
+  // Simplicial factorisation below 5e4 unknowns, supernodal above: the supernodal path
+  // pays for its small dense blocks and OpenMP synchronisation only on small grids
+  // (docs/benchmarks.md, the free-surface step).
   if (n_unknowns_ < 50000) chol_->common.supernodal = CHOLMOD_SIMPLICIAL;
   chol_->L = cholmod_analyze(chol_->A, &chol_->common);
   SEGWAVE_REQUIRE(chol_->L && chol_->common.status == CHOLMOD_OK, "flow: CHOLMOD symbolic analysis failed");
@@ -419,7 +409,7 @@ std::vector<std::vector<double>> LaplaceSolver::solve(const std::vector<LaplaceD
     // Neumann fluxes.
     if (d.flux)
       for (const BoundaryEdge& ed : edges_) {
-        if (ed.type != BcType::Neumann) continue;
+        if (ed.condition.dirichlet()) continue;
         const int ua = unknown_[ed.a], ub = unknown_[ed.b];
         for (double t : {gauss_lo, gauss_hi}) {
           const double x = (1 - t) * xy_.x[ed.a] + t * xy_.x[ed.b], y = (1 - t) * xy_.y[ed.a] + t * xy_.y[ed.b];

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <numbers>
 
 #include "segwave/grid/coordinates.hpp"
@@ -62,6 +63,9 @@ void run(benchmark::State& state, SolverKind solver) {
   o.sor.relaxation = static_cast<double>(state.range(0)) / 100.0;
   if (const char* e = std::getenv("SEGWAVE_REFACTOR")) o.refactor_ratio = std::atof(e);
   if (const char* e = std::getenv("SEGWAVE_ANDERSON")) o.anderson_depth = std::atoi(e);
+  if (const char* e = std::getenv("SEGWAVE_CYCLES")) o.multigrid_cycles = std::atoi(e);
+  if (std::getenv("SEGWAVE_LOG")) o.log = &std::cerr;
+  if (const char* e = std::getenv("SEGWAVE_FORCING")) o.newton_forcing = std::atof(e);
   GenerationResult r;
   for (auto _ : state) {
     state.PauseTiming();
@@ -105,7 +109,8 @@ void warm_restart(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(run, fast, SolverKind::PicardLu)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run, lu, SolverKind::PicardLu)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run, newton, SolverKind::NewtonKrylov)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run, sor, SolverKind::Sor)->Arg(150)->Arg(190)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(warm_restart)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -45,12 +45,14 @@ void step_cost(benchmark::State& state) {
   const double dt = stable_time_step(s.x, p.gravity, 0.8, 0.5);
   for (int n = 0; n < 5; ++n) rk.step(s, dt);
   const auto t0 = solver.timing();
+  const auto c0 = solver.laplace().solve_counts();
   long steps = 0;
   for (auto _ : state) {
     for (int n = 0; n < 10; ++n) rk.step(s, dt);
     steps += 10;
   }
   const auto t1 = solver.timing();
+  const auto c1 = solver.laplace().solve_counts();
   const double stages = static_cast<double>(t1.stages - t0.stages);
   state.counters["points"] = solver.grid().linking().n_points();
   state.counters["stations"] = static_cast<double>(s.x.size());
@@ -59,6 +61,10 @@ void step_cost(benchmark::State& state) {
   state.counters["solve_ms_per_stage"] = 1e3 * (t1.solve_seconds - t0.solve_seconds) / stages;
   state.counters["grid_iterations_per_stage"] = static_cast<double>(t1.grid_iterations - t0.grid_iterations) / stages;
   state.counters["steps"] = static_cast<double>(steps);
+  state.counters["factorisations_per_stage"] = static_cast<double>(c1.factorisations - c0.factorisations) / stages;
+  state.counters["cg_iterations_per_stage"] = static_cast<double>(c1.iterations - c0.iterations) / stages;
+  state.counters["factorise_ms_per_stage"] = 1e3 * (c1.factorise_seconds - c0.factorise_seconds) / stages;
+  state.counters["linear_solve_ms_per_stage"] = 1e3 * (c1.solve_seconds - c0.solve_seconds) / stages;
 }
 
 }  // namespace

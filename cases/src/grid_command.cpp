@@ -85,9 +85,11 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
   if (auto problems = orientation_problems(spec, linking, xy); !problems.empty())
     throw InputError(spec.source, std::move(problems));
   GenerationOptions go;
-  SEGWAVE_REQUIRE(opt.solver == "fast" || opt.solver == "sor",
-                  "--solver " << opt.solver << ": use 'fast' or 'sor'");
-  go.solver = opt.solver == "sor" ? SolverKind::Sor : SolverKind::PicardLu;
+  SEGWAVE_REQUIRE(opt.solver == "fast" || opt.solver == "newton" || opt.solver == "sor",
+                  "--solver " << opt.solver << ": use 'fast', 'newton' or 'sor'");
+  go.solver = opt.solver == "sor"      ? SolverKind::Sor
+              : opt.solver == "newton" ? SolverKind::NewtonKrylov
+                                       : SolverKind::PicardLu;
   go.tolerance = opt.tolerance;
   go.max_iterations = opt.max_iterations;
   go.sor = spec.sor;
@@ -166,8 +168,10 @@ Subcommand add_grid_command(CLI::App& parent) {
   sub->add_option("input", opt->input, "deck or .toml case (with --restart: the INT = 1 deck of cards (5))");
   sub->add_option("--restart", opt->restart, "restart file of an earlier run (its mesh is the initial guess)");
   sub->add_option("--out", opt->out, "output directory")->required();
-  sub->add_option("--solver", opt->solver, "fast (sparse direct chord/Picard, default) or sor (INMESH point SOR)")
-      ->check(CLI::IsMember({"fast", "sor"}));
+  sub->add_option("--solver", opt->solver,
+                  "fast (Picard with a kept sparse LU, default), newton (Newton-Krylov with algebraic multigrid; "
+                  "not robust on strongly controlled grids) or sor (INMESH point SOR)")
+      ->check(CLI::IsMember({"fast", "newton", "sor"}));
   sub->add_option("--tolerance", opt->tolerance, "fast solver: converged when the max point change < this")
       ->check(CLI::PositiveNumber);
   sub->add_option("--max-iterations", opt->max_iterations, "fast solver iteration limit (SOR uses MAX of card (1))")

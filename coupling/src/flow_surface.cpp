@@ -54,6 +54,7 @@ FlowSurfaceSolver::FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions opt
   if (!options_.wake.empty() && options_.body.empty()) problems.push_back("wake: a wake cut needs a body");
   if (!problems.empty()) throw InputError(grid_->spec().source, std::move(problems));
   laplace_ = std::make_unique<flow::LaplaceSolver>(L, bc, cuts);
+  laplace_->set_solve_options(options_.laplace);
   for (const auto& e : laplace_->boundary_edges()) {
     bool body = false;
     for (const SurfaceSide& s : options_.body) body = body || (e.segment == s.segment - 1 && e.side == s.side);

@@ -2,8 +2,6 @@
 // junction polygons, boundary conditions, wake-cut shifts and the CHOLMOD factorisation.
 #include "segwave/flow/laplace.hpp"
 
-#include <cholmod.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +9,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "kept_cholesky.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::flow {
@@ -75,6 +74,44 @@ bool q1_cell(const double px[4], const double py[4], double K[16], const std::fu
   return true;
 }
 
+/// Stiffness of a bilinear cell (4x4, row-major), as q1_cell without a load: the
+/// Jacobian from the edge vectors, the gradients formed unscaled and the Gauss weight
+/// folded into one factor per point, the symmetric half computed. Returns false as
+/// q1_cell does.
+bool q1_stiffness(const double px[4], const double py[4], double K[16]) {
+  // x_xi = ex0 (1 - eta) + ex1 eta (bottom, top edges), x_eta = fx0 (1 - xi) + fx1 xi.
+  const double ex0 = px[1] - px[0], ex1 = px[2] - px[3], fx0 = px[3] - px[0], fx1 = px[2] - px[1];
+  const double ey0 = py[1] - py[0], ey1 = py[2] - py[3], fy0 = py[3] - py[0], fy1 = py[2] - py[1];
+  static constexpr double g[2] = {gauss_lo, gauss_hi};
+  double k00 = 0, k01 = 0, k02 = 0, k03 = 0, k11 = 0, k12 = 0, k13 = 0, k22 = 0, k23 = 0, k33 = 0;
+  int sign = 0;
+  for (double xi : g)
+    for (double eta : g) {
+      const double xx = ex0 + (ex1 - ex0) * eta, yx = ey0 + (ey1 - ey0) * eta;
+      const double xe = fx0 + (fx1 - fx0) * xi, ye = fy0 + (fy1 - fy0) * xi;
+      const double det = xx * ye - xe * yx;
+      const int sg = det > 0 ? 1 : (det < 0 ? -1 : 0);
+      if (sg == 0 || (sign != 0 && sg != sign)) return false;
+      sign = sg;
+      // dN/dxi = (-(1-eta), 1-eta, eta, -eta), dN/deta = (-(1-xi), -xi, xi, 1-xi);
+      // grad N_a = (u_a, v_a) / det, weight |det| / 4: K_ac += (u_a u_c + v_a v_c) / (4 |det|).
+      const double w = 0.25 / std::abs(det);
+      const double e1 = 1 - eta, x1 = 1 - xi;
+      const double u0 = -ye * e1 + yx * x1, v0 = xe * e1 - xx * x1;
+      const double u1 = ye * e1 + yx * xi, v1 = -xe * e1 - xx * xi;
+      const double u2 = ye * eta - yx * xi, v2 = -xe * eta + xx * xi;
+      const double u3 = -ye * eta - yx * x1, v3 = xe * eta + xx * x1;
+      k00 += w * (u0 * u0 + v0 * v0), k01 += w * (u0 * u1 + v0 * v1), k02 += w * (u0 * u2 + v0 * v2);
+      k03 += w * (u0 * u3 + v0 * v3), k11 += w * (u1 * u1 + v1 * v1), k12 += w * (u1 * u2 + v1 * v2);
+      k13 += w * (u1 * u3 + v1 * v3), k22 += w * (u2 * u2 + v2 * v2), k23 += w * (u2 * u3 + v2 * v3);
+      k33 += w * (u3 * u3 + v3 * v3);
+    }
+  K[0] = k00, K[1] = K[4] = k01, K[2] = K[8] = k02, K[3] = K[12] = k03;
+  K[5] = k11, K[6] = K[9] = k12, K[7] = K[13] = k13;
+  K[10] = k22, K[11] = K[14] = k23, K[15] = k33;
+  return true;
+}
+
 /// N-gon: linear triangles about the centroid, centroid eliminated. K is n x n row-major.
 void polygon_element(int n, const double* px, const double* py, std::vector<double>& K,
                      const std::function<double(double, double)>* f, std::vector<double>* b) {
@@ -116,18 +153,6 @@ void polygon_element(int n, const double* px, const double* py, std::vector<doub
 }
 
 }  // namespace
-
-struct LaplaceSolver::Cholmod {
-  cholmod_common common{};
-  cholmod_sparse* A = nullptr;
-  cholmod_factor* L = nullptr;
-  Cholmod() { cholmod_start(&common); }
-  ~Cholmod() {
-    if (L) cholmod_free_factor(&L, &common);
-    if (A) cholmod_free_sparse(&A, &common);
-    cholmod_finish(&common);
-  }
-};
 
 SideConditions all_neumann(const Linking& linking) {
   SideConditions c(static_cast<std::size_t>(linking.n_segments()));
@@ -261,21 +286,19 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
     r.erase(std::unique(r.begin(), r.end()), r.end());
     nnz += static_cast<long>(r.size());
   }
-  chol_ = std::make_unique<Cholmod>();
-  chol_->A = cholmod_allocate_sparse(static_cast<std::size_t>(n_unknowns_), static_cast<std::size_t>(n_unknowns_),
-                                     static_cast<std::size_t>(nnz), 1, 1, -1, CHOLMOD_REAL, &chol_->common);
-  SEGWAVE_REQUIRE(chol_->A, "flow: CHOLMOD could not allocate the matrix (" << nnz << " nonzeros)");
-  int* Ap = static_cast<int*>(chol_->A->p);
-  int* Ai = static_cast<int*>(chol_->A->i);
-  Ap[0] = 0;
+  std::vector<int> col_ptr(static_cast<std::size_t>(n_unknowns_) + 1, 0), row_index;
+  row_index.reserve(static_cast<std::size_t>(nnz));
   for (int c = 0; c < n_unknowns_; ++c) {
-    std::copy(rows[c].begin(), rows[c].end(), Ai + Ap[c]);
-    Ap[c + 1] = Ap[c] + static_cast<int>(rows[c].size());
+    row_index.insert(row_index.end(), rows[c].begin(), rows[c].end());
+    col_ptr[c + 1] = col_ptr[c] + static_cast<int>(rows[c].size());
   }
+  const int* Ap = col_ptr.data();
+  const int* Ai = row_index.data();
   std::unordered_map<std::uint64_t, int> coupling_index;
   node_pos_.reserve(static_cast<std::size_t>(ne) * 16);
   for (int e = 0; e < ne; ++e) {
     const Element& el = elements_[e];
+    element_offset_.push_back(node_pos_.size());
     for (int a = 0; a < el.n; ++a)
       for (int b = 0; b < el.n; ++b) {
         const int ga = nodes_[el.first + a], gb = nodes_[el.first + b];
@@ -296,31 +319,26 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, SideConditions conditions, 
   }
   coupling_val_.assign(coupling_row_.size(), 0.0);
   // Symbolic analysis (fill-reducing ordering) once per topology.
-  std::fill(static_cast<double*>(chol_->A->x), static_cast<double*>(chol_->A->x) + nnz, 0.0);
-  for (int c = 0; c < n_unknowns_; ++c) static_cast<double*>(chol_->A->x)[Ap[c]] = 1.0;  // diagonal first in column
-  // Simplicial factorisation below 5e4 unknowns, supernodal above: the supernodal path
-  // pays for its small dense blocks and OpenMP synchronisation only on small grids
-  // (docs/benchmarks.md, the free-surface step).
-  if (n_unknowns_ < 50000) chol_->common.supernodal = CHOLMOD_SIMPLICIAL;
-  chol_->L = cholmod_analyze(chol_->A, &chol_->common);
-  SEGWAVE_REQUIRE(chol_->L && chol_->common.status == CHOLMOD_OK, "flow: CHOLMOD symbolic analysis failed");
+  spd_ = std::make_unique<detail::KeptCholesky>(n_unknowns_, col_ptr, row_index);
 }
 
-long LaplaceSolver::n_nonzeros() const { return static_cast<long>(static_cast<int*>(chol_->A->p)[n_unknowns_]); }
+long LaplaceSolver::n_nonzeros() const { return spd_->n_nonzeros(); }
 
-void LaplaceSolver::element_matrix(int e, const Coordinates& xy, std::vector<double>& K) const {
+void LaplaceSolver::element_matrix(int e, const Coordinates& xy, double* K) const {
   const Element& el = elements_[e];
-  std::vector<double> px(static_cast<std::size_t>(el.n)), py(static_cast<std::size_t>(el.n));
-  for (int k = 0; k < el.n; ++k) px[k] = xy.x[nodes_[el.first + k]], py[k] = xy.y[nodes_[el.first + k]];
   if (el.n == 4 && e < static_cast<int>(linking_->cells().size())) {
-    K.resize(16);
-    if (!q1_cell(px.data(), py.data(), K.data(), nullptr, nullptr)) {
+    double px[4], py[4];
+    for (int k = 0; k < 4; ++k) px[k] = xy.x[nodes_[el.first + k]], py[k] = xy.y[nodes_[el.first + k]];
+    if (!q1_stiffness(px, py, K)) {
       const auto& o = linking_->cells()[e].origin;
       throw NumericalError("flow: folded cell at segment " + std::to_string(o.segment + 1) + " (i, j) = (" +
                            std::to_string(o.i + 1) + ", " + std::to_string(o.j + 1) + ")");
     }
   } else {
-    polygon_element(el.n, px.data(), py.data(), K, nullptr, nullptr);
+    std::vector<double> px(static_cast<std::size_t>(el.n)), py(static_cast<std::size_t>(el.n)), Kp;
+    for (int k = 0; k < el.n; ++k) px[k] = xy.x[nodes_[el.first + k]], py[k] = xy.y[nodes_[el.first + k]];
+    polygon_element(el.n, px.data(), py.data(), Kp, nullptr, nullptr);
+    std::copy(Kp.begin(), Kp.end(), K);
   }
 }
 
@@ -329,18 +347,15 @@ void LaplaceSolver::assemble_matrix(const Coordinates& xy) {
   SEGWAVE_REQUIRE(static_cast<int>(xy.x.size()) == np && static_cast<int>(xy.y.size()) == np,
                   "flow: coordinates for " << xy.x.size() << " points, the grid has " << np);
   xy_ = xy;
-  double* Ax = static_cast<double*>(chol_->A->x);
+  double* Ax = spd_->values();
   std::fill(Ax, Ax + n_nonzeros(), 0.0);
   std::fill(coupling_val_.begin(), coupling_val_.end(), 0.0);
-  std::vector<double> K;
+  element_values_.resize(node_pos_.size());
   std::size_t pos = 0;
-  std::size_t next_shift = 0;
-  std::vector<std::size_t> order(shifted_.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return shifted_[a].element < shifted_[b].element; });
   for (int e = 0; e < static_cast<int>(elements_.size()); ++e) {
-    element_matrix(e, xy, K);
     const int n = elements_[e].n;
+    double* K = element_values_.data() + pos;
+    element_matrix(e, xy, K);
     for (int k = 0; k < n * n; ++k, ++pos) {
       const int p = node_pos_[pos];
       if (p >= 0)
@@ -348,7 +363,10 @@ void LaplaceSolver::assemble_matrix(const Coordinates& xy) {
       else if (p <= -2)
         coupling_val_[static_cast<std::size_t>(-2 - p)] += K[k];
     }
-    if (next_shift < order.size() && shifted_[order[next_shift]].element == e) shifted_[order[next_shift++]].K = K;
+  }
+  for (Shifted& sh : shifted_) {
+    const double* K = element_values_.data() + element_offset(sh.element);
+    sh.K.assign(K, K + elements_[sh.element].n * elements_[sh.element].n);
   }
   // Boundary edge normals (out of the fluid: away from the element's centroid).
   for (std::size_t k = 0; k < edges_.size(); ++k) {
@@ -365,25 +383,31 @@ void LaplaceSolver::assemble_matrix(const Coordinates& xy) {
   }
 }
 
-void LaplaceSolver::factorise() {
-  cholmod_factorize(chol_->A, chol_->L, &chol_->common);
-  if (chol_->common.status != CHOLMOD_OK || chol_->L->minor < chol_->L->n)
-    throw NumericalError("flow: CHOLMOD factorisation failed (status " + std::to_string(chol_->common.status) +
-                         ", minor " + std::to_string(chol_->L->minor) + " of " + std::to_string(chol_->L->n) + ")");
-}
+void LaplaceSolver::factorise() { spd_->factorise(); }
 
 void LaplaceSolver::assemble(const Coordinates& xy) {
   assemble_matrix(xy);
-  factorise();
+  spd_->matrix_changed(solve_options_.method == LaplaceMethod::KeptFactorCg);
+}
+
+void LaplaceSolver::set_solve_options(const LaplaceSolveOptions& options) {
+  SEGWAVE_REQUIRE(options.tolerance > 0 && options.tolerance < 1 && options.max_iterations >= 1,
+                  "flow: solve tolerance " << options.tolerance << " (need 0 < tolerance < 1), max iterations "
+                                           << options.max_iterations << " (need >= 1)");
+  solve_options_ = options;
+}
+
+LaplaceSolveCounts LaplaceSolver::solve_counts() const {
+  const detail::KeptCholeskyCounts& c = spd_->counts();
+  return {c.factorisations, c.solves, c.iterations, c.back_substitutions, c.factorise_seconds, c.solve_seconds};
 }
 
 std::vector<std::vector<double>> LaplaceSolver::solve(const std::vector<LaplaceData>& data) const {
   const int np = linking_->n_points();
   const std::size_t nrhs = data.size();
-  cholmod_common& cc = chol_->common;
-  cholmod_dense* B = cholmod_zeros(static_cast<std::size_t>(n_unknowns_), nrhs, CHOLMOD_REAL, &cc);
-  SEGWAVE_REQUIRE(B, "flow: CHOLMOD could not allocate the right-hand sides");
-  double* bx = static_cast<double*>(B->x);
+  const std::size_t nu = static_cast<std::size_t>(n_unknowns_);
+  std::vector<double> rhs(nu * nrhs, 0.0);
+  double* bx = rhs.data();
   for (std::size_t r = 0; r < nrhs; ++r) {
     const LaplaceData& d = data[r];
     double* b = bx + r * static_cast<std::size_t>(n_unknowns_);
@@ -455,21 +479,18 @@ std::vector<std::vector<double>> LaplaceSolver::solve(const std::vector<LaplaceD
       }
     }
   }
-  cholmod_dense* X = cholmod_solve(CHOLMOD_A, chol_->L, B, &cc);
-  cholmod_free_dense(&B, &cc);
-  SEGWAVE_REQUIRE(X, "flow: CHOLMOD solve failed");
+  std::vector<double> xx(nu * nrhs, 0.0);
+  const detail::KeptCholeskyOptions ko{solve_options_.tolerance, solve_options_.max_iterations, solve_options_.projection_depth};
+  spd_->solve(static_cast<int>(nrhs), rhs.data(), xx.data(), ko);
+  for (double x : xx)
+    if (!std::isfinite(x)) throw NumericalError("flow: non-finite potential");
   std::vector<std::vector<double>> out(nrhs, std::vector<double>(static_cast<std::size_t>(np)));
-  const double* xx = static_cast<const double*>(X->x);
   for (std::size_t r = 0; r < nrhs; ++r)
     for (int g = 0; g < np; ++g) {
       const int u = unknown_[g];
-      out[r][g] = u >= 0 ? xx[r * static_cast<std::size_t>(n_unknowns_) + static_cast<std::size_t>(u)]
+      out[r][g] = u >= 0 ? xx[r * nu + static_cast<std::size_t>(u)]
                          : (g == pinned_ || data[r].dirichlet.empty() ? 0.0 : data[r].dirichlet[g]);
     }
-  cholmod_free_dense(&X, &cc);
-  for (const auto& v : out)
-    for (double x : v)
-      if (!std::isfinite(x)) throw NumericalError("flow: non-finite potential");
   return out;
 }
 

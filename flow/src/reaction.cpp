@@ -9,13 +9,16 @@ std::vector<double> LaplaceSolver::reaction(const std::vector<double>& phi,
                   "flow: reaction of " << phi.size() << " values, the grid has " << linking_->n_points());
   SEGWAVE_REQUIRE(jumps.empty() || jumps.size() == cuts_.size(),
                   "flow: jumps for " << jumps.size() << " cuts, the solver has " << cuts_.size());
+  SEGWAVE_REQUIRE(element_values_.size() == node_pos_.size(), "flow: reaction() needs an assembled matrix");
   std::vector<int> shifted_of(elements_.size(), -1);
   if (!jumps.empty())
     for (std::size_t k = 0; k < shifted_.size(); ++k) shifted_of[shifted_[k].element] = static_cast<int>(k);
-  std::vector<double> r(phi.size(), 0.0), K, v;
+  std::vector<double> r(phi.size(), 0.0), v;
+  std::size_t pos = 0;  // the element matrices of the last assembly, in element order
   for (int e = 0; e < static_cast<int>(elements_.size()); ++e) {
-    element_matrix(e, xy_, K);
     const Element& el = elements_[e];
+    const double* K = element_values_.data() + pos;
+    pos += static_cast<std::size_t>(el.n * el.n);
     v.assign(static_cast<std::size_t>(el.n), 0.0);
     for (int b = 0; b < el.n; ++b) v[b] = phi[nodes_[el.first + b]];
     if (shifted_of[e] >= 0)
@@ -25,7 +28,7 @@ std::vector<double> LaplaceSolver::reaction(const std::vector<double>& phi,
       }
     for (int a = 0; a < el.n; ++a) {
       double s = 0.0;
-      for (int b = 0; b < el.n; ++b) s += K[static_cast<std::size_t>(a * el.n + b)] * v[b];
+      for (int b = 0; b < el.n; ++b) s += K[a * el.n + b] * v[b];
       r[nodes_[el.first + a]] += s;
     }
   }

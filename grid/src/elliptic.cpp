@@ -8,9 +8,12 @@
 #include <deque>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 
 #include "segwave/core/error.hpp"
+#include "segwave/grid/amg.hpp"
+#include "fgmres.hpp"
 
 namespace segwave::grid {
 namespace {
@@ -37,7 +40,7 @@ inline void winslow_coefficients(const double* X, const double* Y, double phi, d
 // Stencil values and coefficients of interior point g in its host segment; throws on a
 // degenerate stencil (coincident points), naming the point.
 inline void interior_equation(const Linking& L, const ControlSet& control, const Coordinates& xy, int g, double* X,
-                              double* Y, double* c) {
+                              double* Y, double* c, double* control_at = nullptr) {
   const auto& st = L.stencil(g);
   for (int k = 0; k < 9; ++k) {
     X[k] = xy.x[st[k]];
@@ -46,6 +49,7 @@ inline void interior_equation(const Linking& L, const ControlSet& control, const
   const LocalPoint h = L.host(g);
   const std::size_t li = static_cast<std::size_t>(h.j * L.il(h.segment) + h.i);
   winslow_coefficients(X, Y, control[h.segment].phi[li], control[h.segment].psi[li], c);
+  if (control_at) control_at[0] = control[h.segment].phi[li], control_at[1] = control[h.segment].psi[li];
   if (!(c[kP] < 0))
     throw NumericalError("grid generation: degenerate stencil at segment " + std::to_string(h.segment + 1) +
                          ", point (" + std::to_string(h.i + 1) + ", " + std::to_string(h.j + 1) +
@@ -156,6 +160,15 @@ struct EllipticGenerator::Factor {
   }
 };
 
+// What Newton's method keeps across iterations and calls: the multigrid hierarchy of its
+// preconditioner, the matrix that hierarchy was built from, and the Krylov workspace.
+struct EllipticGenerator::NewtonState {
+  AmgHierarchy amg;
+  std::vector<double> built_from;  ///< (Jxx + Jyy) / 2 at the last multigrid setup
+  std::vector<double> rhs, step, tx, ty;
+  detail::FgmresWorkspace krylov;
+};
+
 EllipticGenerator::EllipticGenerator(const Linking& linking) : linking_(&linking) { build_pattern(); }
 EllipticGenerator::~EllipticGenerator() = default;
 EllipticGenerator::EllipticGenerator(EllipticGenerator&&) noexcept = default;
@@ -210,8 +223,12 @@ GenerationResult EllipticGenerator::generate(const ControlSet& control, Coordina
   SEGWAVE_REQUIRE(static_cast<int>(control.size()) == linking_->n_segments(),
                   "control set has " << control.size() << " segments, the linking has " << linking_->n_segments());
   const double t0 = now_seconds();
-  GenerationResult r = options.solver == SolverKind::Sor ? generate_sor(control, xy, options)
-                                                         : generate_picard_lu(control, xy, options);
+  GenerationResult r;
+  switch (options.solver) {
+    case SolverKind::Sor: r = generate_sor(control, xy, options); break;
+    case SolverKind::PicardLu: r = generate_picard_lu(control, xy, options); break;
+    case SolverKind::NewtonKrylov: r = generate_newton(control, xy, options); break;
+  }
   r.seconds = now_seconds() - t0;
   return r;
 }
@@ -315,6 +332,79 @@ void EllipticGenerator::assemble_linearised(const ControlSet& control, const Coo
   }
 }
 
+void EllipticGenerator::assemble_jacobian(const ControlSet& control, const Coordinates& xy, Jacobian& j) const {
+  const Linking& L = *linking_;
+  const int n = static_cast<int>(free_.size());
+  const std::size_t nnz = col_.size();
+  for (auto* v : {&j.xx, &j.xy, &j.yx, &j.yy, &j.preconditioner}) v->assign(nnz, 0.0);
+  j.rx.resize(free_.size());
+  j.ry.resize(free_.size());
+  double X[9], Y[9], c[9], pq[2];
+  std::size_t m = 0;  // irregular neighbour entries, in row order
+  for (int u = 0; u < n; ++u) {
+    const int g = free_[u];
+    if (L.kind(g) != PointKind::Interior) {
+      // x = mean of the edge neighbours: linear, the same in x and y.
+      const auto nb = L.irregular_neighbours(g);
+      const double w = 1.0 / static_cast<double>(nb.size());
+      double sx = xy.x[g], sy = xy.y[g];
+      j.xx[diag_pos_[u]] += 1.0;
+      j.yy[diag_pos_[u]] += 1.0;
+      j.preconditioner[diag_pos_[u]] += 1.0;
+      for (std::size_t k = 0; k < nb.size(); ++k, ++m) {
+        sx -= w * xy.x[nb[k]];
+        sy -= w * xy.y[nb[k]];
+        if (nb_pos_[m] >= 0) j.xx[nb_pos_[m]] -= w, j.yy[nb_pos_[m]] -= w, j.preconditioner[nb_pos_[m]] -= w;
+      }
+      j.rx[u] = -sx;
+      j.ry[u] = -sy;
+      continue;
+    }
+    interior_equation(L, control, xy, g, X, Y, c, pq);
+    const double inv = 1.0 / c[kP];  // rows scaled to a unit diagonal, as in assemble_linearised
+    const int* pos = &pos_[static_cast<std::size_t>(u) * 9];
+    double fx = 0, fy = 0;
+    for (int k = 0; k < 9; ++k) {
+      fx += c[k] * X[k];
+      fy += c[k] * Y[k];
+      if (pos[k] >= 0) j.xx[pos[k]] += inv * c[k], j.yy[pos[k]] += inv * c[k], j.preconditioner[pos[k]] += inv * c[k];
+    }
+    j.rx[u] = -inv * fx;
+    j.ry[u] = -inv * fy;
+    // F = alpha A + gamma B - 2 beta C for each coordinate (the file comment of
+    // elliptic.hpp); the coefficients' derivatives couple the four edge neighbours.
+    const double xxi = 0.5 * (X[kE] - X[kW]), yxi = 0.5 * (Y[kE] - Y[kW]);
+    const double xeta = 0.5 * (X[kN] - X[kS]), yeta = 0.5 * (Y[kN] - Y[kS]);
+    const double ax = X[kE] - 2 * X[kP] + X[kW] + pq[0] * xxi, ay = Y[kE] - 2 * Y[kP] + Y[kW] + pq[0] * yxi;
+    const double bx = X[kN] - 2 * X[kP] + X[kS] + pq[1] * xeta, by = Y[kN] - 2 * Y[kP] + Y[kS] + pq[1] * yeta;
+    const double cx = 0.25 * (X[kNE] - X[kNW] - X[kSE] + X[kSW]);
+    const double cy = 0.25 * (Y[kNE] - Y[kNW] - Y[kSE] + Y[kSW]);
+    // d(alpha, gamma, beta) / d(x_k, y_k) at the edge neighbours.
+    struct Derivative {
+      int slot;
+      double alpha_x, alpha_y, gamma_x, gamma_y, beta_x, beta_y;
+    };
+    const Derivative d[4] = {{kE, 0, 0, xxi, yxi, 0.5 * xeta, 0.5 * yeta},
+                             {kW, 0, 0, -xxi, -yxi, -0.5 * xeta, -0.5 * yeta},
+                             {kN, xeta, yeta, 0, 0, 0.5 * xxi, 0.5 * yxi},
+                             {kS, -xeta, -yeta, 0, 0, -0.5 * xxi, -0.5 * yxi}};
+    // The row scale 1 / c_P = -1 / (2 (alpha + gamma)) moves with the neighbours too:
+    // d(F / c_P) = dF / c_P + 2 (F / c_P) d(alpha + gamma) / c_P, F / c_P = -r.
+    const double sx = -2 * inv * j.rx[u], sy = -2 * inv * j.ry[u];
+    for (const Derivative& e : d) {
+      const int p = pos[e.slot];
+      if (p < 0) continue;
+      const double dxx = inv * (ax * e.alpha_x + bx * e.gamma_x - 2 * cx * e.beta_x);
+      const double dyy = inv * (ay * e.alpha_y + by * e.gamma_y - 2 * cy * e.beta_y);
+      j.xx[p] += dxx + sx * (e.alpha_x + e.gamma_x);
+      j.xy[p] += inv * (ax * e.alpha_y + bx * e.gamma_y - 2 * cx * e.beta_y) + sx * (e.alpha_y + e.gamma_y);
+      j.yx[p] += inv * (ay * e.alpha_x + by * e.gamma_x - 2 * cy * e.beta_x) + sy * (e.alpha_x + e.gamma_x);
+      j.yy[p] += dyy + sy * (e.alpha_y + e.gamma_y);
+      j.preconditioner[p] += 0.5 * (dxx + dyy);
+    }
+  }
+}
+
 namespace {
 
 // Chord iteration: a factorisation (also one kept from an earlier call: warm start) is
@@ -370,7 +460,7 @@ class AndersonMixing {
 }  // namespace
 
 GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control, Coordinates& xy,
-                                                  const GenerationOptions& o) {
+                                                      const GenerationOptions& o) {
   const int n = static_cast<int>(free_.size());
   GenerationResult res;
   if (n == 0) {
@@ -422,6 +512,121 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
         xy.x[free_[u]] += dx[u];
         xy.y[free_[u]] += dy[u];
       }
+    }
+    res.history.push_back(rec);
+    res.iterations = it;
+    res.converged = rec.max_change < o.tolerance;
+    log_line(o, rec, res.converged || it == o.max_iterations);
+    if (res.converged) break;
+  }
+  return res;
+}
+
+GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, Coordinates& xy,
+                                                   const GenerationOptions& o) {
+  const int n = static_cast<int>(free_.size());
+  GenerationResult res;
+  if (n == 0) {
+    res.converged = true;
+    return res;
+  }
+  SEGWAVE_REQUIRE(o.newton_forcing > 0 && o.newton_forcing < 1 && o.krylov_iterations >= 1 &&
+                      o.multigrid_renewal > 0 && o.multigrid_cycles >= 1,
+                  "Newton-Krylov generation: forcing " << o.newton_forcing << " (need 0 < forcing < 1), Krylov steps "
+                                                       << o.krylov_iterations << ", multigrid renewal "
+                                                       << o.multigrid_renewal << ", cycles " << o.multigrid_cycles);
+  if (!newton_) newton_ = std::make_unique<NewtonState>();
+  NewtonState& S = *newton_;
+  const std::size_t un = static_cast<std::size_t>(n);
+  Jacobian& J = jacobian_;
+  S.rhs.resize(2 * un), S.step.resize(2 * un), S.tx.resize(un), S.ty.resize(un);
+  auto csr_multiply = [&](const std::vector<double>& a, const double* v, double* w, bool add) {
+    for (int u = 0; u < n; ++u) {
+      double sum = add ? w[u] : 0.0;
+      for (int k = row_ptr_[u]; k < row_ptr_[u + 1]; ++k) sum += a[k] * v[col_[k]];
+      w[u] = sum;
+    }
+  };
+  auto apply = [&](std::span<const double> v, std::span<double> w) {
+    csr_multiply(J.xx, v.data(), w.data(), false);
+    csr_multiply(J.xy, v.data() + un, w.data(), true);
+    csr_multiply(J.yx, v.data(), w.data() + un, false);
+    csr_multiply(J.yy, v.data() + un, w.data() + un, true);
+  };
+  // Block-diagonal preconditioner: V-cycles of the multigrid of (Jxx + Jyy) / 2 for the
+  // x and the y rows together (the coupling blocks Jxy, Jyx are left to the Krylov method).
+  auto precondition = [&](std::span<const double> v, std::span<double> z) {
+    std::fill(z.begin(), z.end(), 0.0);
+    for (int c = 0; c < o.multigrid_cycles; ++c) S.amg.vcycle(v.data(), v.data() + un, z.data(), z.data() + un);
+  };
+  auto norm = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double s2 = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) s2 += a[k] * a[k] + b[k] * b[k];
+    return std::sqrt(s2);
+  };
+  assemble_jacobian(control, xy, J);
+  double rnorm = norm(J.rx, J.ry), previous_norm = 0.0, eta = o.newton_forcing;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    IterationRecord rec{it, 0.0, 0.0, false};
+    // The multigrid is renewed where the operator moved away from the one it was built for
+    // (entries of rows scaled to a unit diagonal): from a cold start in the first few
+    // iterations, on a slowly moving grid rarely (it is kept across calls).
+    double moved = S.amg.empty() ? 1.0 : 0.0;
+    for (std::size_t k = 0; k < col_.size() && moved <= o.multigrid_renewal; ++k)
+      moved = std::max(moved, std::abs(J.preconditioner[k] - S.built_from[k]));
+    if (moved > o.multigrid_renewal) {
+      SparseMatrix m;
+      m.n = n;
+      m.row_ptr = row_ptr_;
+      m.col = col_;
+      m.value = J.preconditioner;
+      S.amg.setup(m);
+      S.built_from = J.preconditioner;
+      rec.refactorised = true;
+      ++res.n_factorisations;
+    }
+    // Forcing term (Eisenstat and Walker's second choice): the linear solve only as accurate
+    // as the residual falls; at least 1e-2 (the last steps converge linearly at that rate).
+    if (previous_norm > 0) eta = std::clamp(0.9 * (rnorm / previous_norm) * (rnorm / previous_norm), 1e-2, o.newton_forcing);
+    previous_norm = rnorm;
+    std::copy(J.rx.begin(), J.rx.end(), S.rhs.begin());
+    std::copy(J.ry.begin(), J.ry.end(), S.rhs.begin() + n);
+    detail::fgmres(S.krylov, S.rhs, S.step, eta, o.krylov_iterations, 20, apply, precondition);
+    double step_max = 0.0;
+    for (double v : S.step) {
+      if (!std::isfinite(v))
+        throw NumericalError("grid generation diverged at iteration " + std::to_string(it) + " (non-finite update)");
+      step_max = std::max(step_max, std::abs(v));
+    }
+    for (int u = 0; u < n; ++u) S.tx[u] = xy.x[free_[u]], S.ty[u] = xy.y[free_[u]];
+    // Backtracking on the residual norm (a trial grid with a degenerate stencil is too far);
+    // the accepted trial's Jacobian serves the next iteration.
+    double lambda = 1.0;
+    for (;;) {
+      for (int u = 0; u < n; ++u) {
+        xy.x[free_[u]] = S.tx[u] + lambda * S.step[u];
+        xy.y[free_[u]] = S.ty[u] + lambda * S.step[un + u];
+      }
+      double trial = std::numeric_limits<double>::infinity();
+      try {
+        assemble_jacobian(control, xy, J);
+        trial = norm(J.rx, J.ry);
+      } catch (const NumericalError&) {
+      }
+      if (trial <= (1.0 - 1e-4 * lambda) * rnorm || lambda * step_max < 0.1 * o.tolerance) {
+        rnorm = trial;
+        break;
+      }
+      lambda *= 0.5;
+      if (lambda < 1e-6)
+        throw NumericalError("grid generation: Newton's step does not reduce the residual at iteration " +
+                             std::to_string(it) + " (residual " + std::to_string(rnorm) + ")");
+    }
+    for (int u = 0; u < n; ++u) {
+      const double dx = lambda * S.step[u], dy = lambda * S.step[un + u];
+      rec.max_change = std::max(rec.max_change, std::hypot(dx, dy));
+      if (std::abs(S.tx[u]) > o.sor.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dx / S.tx[u]));
+      if (std::abs(S.ty[u]) > o.sor.e1) rec.max_relative_change = std::max(rec.max_relative_change, std::abs(dy / S.ty[u]));
     }
     res.history.push_back(rec);
     res.iterations = it;

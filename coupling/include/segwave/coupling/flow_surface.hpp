@@ -54,6 +54,7 @@ struct FlowSurfaceOptions {
   /// U(t): the distance the wake travels within a stage (empty: U of the stage times tau).
   std::function<double(double)> speed;
   grid::GenerationOptions generation;     ///< grid regeneration at every stage
+  flow::LaplaceSolveOptions laplace;      ///< the Laplace solves of every stage
 };
 
 class FlowSurfaceSolver : public SurfaceSolver {
@@ -71,6 +72,7 @@ class FlowSurfaceSolver : public SurfaceSolver {
   bool lifting() const { return !options_.wake.empty(); }
   /// Unknowns of the Laplace system (points not on the free surface).
   int n_unknowns() const { return laplace_->n_unknowns(); }
+  const flow::LaplaceSolver& laplace() const { return *laplace_; }
   /// Number of points of the wake cut (the size of FreeSurfaceState::wake_jump).
   int n_wake_points() const { return static_cast<int>(wake_points_.size()); }
   /// Counters for the benchmark: stages solved, grid iterations, seconds per part.

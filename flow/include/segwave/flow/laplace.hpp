@@ -35,6 +35,10 @@
 
 namespace segwave::flow {
 
+namespace detail {
+class KeptCholesky;
+}
+
 enum class BcType { Neumann, Dirichlet };
 
 /// Boundary condition type of every side of every segment (only fixed sides are read).
@@ -70,6 +74,42 @@ struct LaplaceData {
   std::vector<std::vector<double>> jumps;
 };
 
+/// How LaplaceSolver solves the matrix of a reassembly (assemble() on a moved grid).
+enum class LaplaceMethod {
+  /// Every assembled matrix is factorised (CHOLMOD); a solve is one back-substitution.
+  /// The reference.
+  Factorise,
+  /// Conjugate gradients on the assembled matrix, preconditioned by the Cholesky
+  /// factorisation of an earlier one, started from the best combination of the earlier
+  /// solutions of the same right-hand side (its position in the data); renewed when the
+  /// last solve cost more flops than the mean per solve since it was made, its own
+  /// flops included. A solve right after a factorisation is one back-substitution.
+  KeptFactorCg,
+};
+
+struct LaplaceSolveOptions {
+  LaplaceMethod method = LaplaceMethod::KeptFactorCg;
+  /// KeptFactorCg: converged when the preconditioned correction (an estimate of the
+  /// error of the unknowns) is below tolerance * max |phi| in every right-hand side; the
+  /// correction is then added.
+  double tolerance = 1e-12;
+  /// KeptFactorCg: beyond this, the matrix is factorised and solved directly.
+  int max_iterations = 30;
+  /// KeptFactorCg: the initial guess of a right-hand side is the energy-norm best
+  /// combination of its last projection_depth solutions (0: from zero).
+  int projection_depth = 8;
+};
+
+/// Work done by a LaplaceSolver since construction.
+struct LaplaceSolveCounts {
+  long factorisations = 0;
+  long solves = 0;              ///< calls of solve() (any number of right-hand sides)
+  long iterations = 0;          ///< conjugate-gradient iterations, summed over right-hand sides
+  long back_substitutions = 0;  ///< per right-hand side
+  double factorise_seconds = 0.0;
+  double solve_seconds = 0.0;   ///< the linear solves inside solve() (wall)
+};
+
 class LaplaceSolver {
  public:
   /// Topology: pattern, Dirichlet points, cut bookkeeping and the symbolic factorisation.
@@ -81,15 +121,21 @@ class LaplaceSolver {
   LaplaceSolver& operator=(const LaplaceSolver&) = delete;
 
   /// Assembles the matrix for a geometry (element fluxes, boundary edges) and factorises it
-  /// numerically (the symbolic analysis is reused). Throws NumericalError on a folded cell
-  /// or a failed factorisation.
+  /// numerically (the symbolic analysis is reused) -- under KeptFactorCg only when the
+  /// kept factorisation of an earlier matrix no longer pays (LaplaceMethod). Throws
+  /// NumericalError on a folded cell or a failed factorisation.
   void assemble(const grid::Coordinates& xy);
   /// Only the assembly (for benchmarks); factorise() then completes assemble().
   void assemble_matrix(const grid::Coordinates& xy);
+  /// Numeric factorisation of the assembled matrix.
   void factorise();
+  void set_solve_options(const LaplaceSolveOptions& options);
+  const LaplaceSolveOptions& solve_options() const { return solve_options_; }
+  LaplaceSolveCounts solve_counts() const;
 
   /// phi at every global point (A-side values at cut points) for each data set, all with
-  /// one factorisation.
+  /// one factorisation (KeptFactorCg: the unknowns to its tolerance; the guesses it keeps
+  /// change the result only within that tolerance).
   std::vector<std::vector<double>> solve(const std::vector<LaplaceData>& data) const;
   std::vector<double> solve(const LaplaceData& data) const { return solve(std::vector<LaplaceData>{data})[0]; }
 
@@ -117,12 +163,14 @@ class LaplaceSolver {
   int pinned_point() const { return pinned_; }
 
  private:
-  struct Cholmod;
   struct Element {
     int n = 0;          ///< 4 (cell) or N (polygon)
     int first = 0;      ///< offset into nodes_ / positions (n*n entries)
   };
-  void element_matrix(int e, const grid::Coordinates& xy, std::vector<double>& K) const;
+  /// Element matrix (n x n, row-major) of element e at xy into K.
+  void element_matrix(int e, const grid::Coordinates& xy, double* K) const;
+  /// Offset of element e's matrix in element_values_ (and node_pos_).
+  std::size_t element_offset(int e) const { return element_offset_[e]; }
 
   const grid::Linking* linking_;
   SideConditions conditions_;
@@ -134,6 +182,8 @@ class LaplaceSolver {
   std::vector<Element> elements_;
   std::vector<int> nodes_;       ///< element nodes, concatenated
   std::vector<int> node_pos_;   ///< per element node pair (row-major n*n): >= 0 matrix value, <= -2 coupling, -1 none
+  std::vector<std::size_t> element_offset_;  ///< per element, its first entry in node_pos_
+  std::vector<double> element_values_;       ///< per element node pair: the element matrices of the last assembly
   std::vector<int> coupling_row_, coupling_col_;  ///< unknown row, Dirichlet global point
   std::vector<double> coupling_val_;
   /// B-side elements of cuts: element, and per node the (cut, k) shift or -1.
@@ -146,7 +196,8 @@ class LaplaceSolver {
   std::vector<BoundaryEdge> edges_;
   std::vector<int> edge_element_;
   grid::Coordinates xy_;  ///< geometry of the last assembly (for loads)
-  std::unique_ptr<Cholmod> chol_;
+  LaplaceSolveOptions solve_options_;
+  std::unique_ptr<detail::KeptCholesky> spd_;
 };
 
 }  // namespace segwave::flow

@@ -45,7 +45,13 @@ ControlSet laplace_control(const Linking& linking);
 ///  - PicardLu: lagged-coefficient (Picard) linearisation, its system factorised by
 ///    UMFPACK (LU) and the factorisation kept while it contracts the change (chord
 ///    iteration, also across calls), accelerated by Anderson mixing.
-enum class SolverKind { Sor, PicardLu };
+///  - NewtonKrylov: Newton's method with the exact Jacobian of the coupled (x, y) system,
+///    each step by flexible GMRES as accurate as the residual falls (Eisenstat-Walker),
+///    preconditioned block-diagonally by V-cycles of classical algebraic multigrid
+///    (amg.hpp) of the mean of the Jacobian's x-x and y-y blocks; the hierarchy is kept
+///    (also across calls) until that operator moves by multigrid_renewal; a backtracking
+///    line search on the residual keeps every accepted grid unfolded.
+enum class SolverKind { Sor, PicardLu, NewtonKrylov };
 
 /// One line of the convergence record.
 struct IterationRecord {
@@ -67,6 +73,15 @@ struct GenerationOptions {
   /// PicardLu: a new numeric factorisation is made when the last step contracted the
   /// change by less than this factor (else the previous one is reused, chord iteration).
   double refactor_ratio = 0.7;
+  /// NewtonKrylov: largest relative residual of a Newton step's linear solve.
+  double newton_forcing = 0.1;
+  /// NewtonKrylov: Krylov steps per Newton step at most.
+  int krylov_iterations = 40;
+  /// NewtonKrylov: V-cycles per preconditioner application.
+  int multigrid_cycles = 1;
+  /// NewtonKrylov: the multigrid is rebuilt when an entry of its operator (rows scaled to
+  /// a unit diagonal) has moved by more than this since it was built.
+  double multigrid_renewal = 0.05;
   /// PicardLu: depth of the Anderson acceleration of the fixed-point iteration (0: off).
   int anderson_depth = 4;
   std::ostream* log = nullptr;  ///< convergence record, one line per logged iteration
@@ -105,7 +120,17 @@ class EllipticGenerator {
  private:
   struct Factor;
   GenerationResult generate_sor(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  struct NewtonState;
   GenerationResult generate_picard_lu(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  GenerationResult generate_newton(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  /// Newton system at xy, rows scaled as in assemble_linearised: the Jacobian's four
+  /// blocks on the lagged-coefficient pattern, the right-hand sides, and the matrix of the
+  /// preconditioner: the mean of the x-x and y-y blocks without the derivative of the row
+  /// scale (which is proportional to the residual and may make them indefinite).
+  struct Jacobian {
+    std::vector<double> xx, xy, yx, yy, preconditioner, rx, ry;
+  };
+  void assemble_jacobian(const ControlSet& control, const Coordinates& xy, Jacobian& j) const;
   /// The lagged-coefficient system at xy: CSR values (rows scaled to a unit diagonal) and
   /// the right-hand sides -F(x), -F(y) per unknown.
   void assemble_linearised(const ControlSet& control, const Coordinates& xy, std::vector<double>& values,
@@ -120,6 +145,8 @@ class EllipticGenerator {
   std::vector<int> nb_pos_;    ///< per irregular neighbour entry -> value position, -1 fixed
   std::vector<int> diag_pos_;  ///< per unknown -> value position of the diagonal
   std::unique_ptr<Factor> factor_;
+  std::unique_ptr<NewtonState> newton_;
+  Jacobian jacobian_;
 };
 
 /// Writes the convergence record of a result as a table.

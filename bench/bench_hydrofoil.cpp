@@ -1,4 +1,4 @@
-// Wall time per time step of the lifting free-surface case (the Duncan hydrofoil, issue 6),
+// Wall time per time step of the lifting free-surface case (the Duncan hydrofoil),
 // broken per stage into grid regeneration, assembly + factorisation, solve (two
 // right-hand sides, Kutta condition, W) and the rest (RK4 arithmetic, filter), against
 // grid size: the coarse, medium and fine grids of cases/duncan1983 and a 95 000-point
@@ -25,14 +25,13 @@ const char* const decks[] = {"cases/duncan1983/resolution/coarse.inp", "cases/du
 void step_cost(benchmark::State& state) {
   const std::string deck = std::string(SEGWAVE_SOURCE_DIR) + "/" + decks[state.range(0)];
   FlowSurfaceOptions o;
-  o.surface = {{13, grid::Side::North}, {12, grid::Side::North}, {11, grid::Side::North}};
-  o.body = {{4, grid::Side::South}, {5, grid::Side::South}, {1, grid::Side::South}, {2, grid::Side::South},
-            {3, grid::Side::South}};
-  o.wake = {{3, grid::Side::East}, {10, grid::Side::South}};
+  o.surface = {{12, grid::Side::North}, {11, grid::Side::North}, {10, grid::Side::North}};
+  o.body.sides = {{3, grid::Side::South}, {4, grid::Side::South}, {0, grid::Side::South}, {1, grid::Side::South},
+                  {2, grid::Side::South}};
+  o.body.cut = {{2, grid::Side::East}, {9, grid::Side::South}};
   o.generation.tolerance = 1e-5;  // as the hydrofoil cases
   FreeSurfaceParameters p;
   p.speed = speed_history(0.8, 0.0);
-  o.speed = p.speed;
   p.filter_every = 5;
   p.filter_points = 7;
   p.beaches = {{2.5, 4.0, 4.0}, {-1.0, -2.0, 3.0}};

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/grid/number_text.hpp"
 
@@ -18,8 +19,6 @@ std::vector<Plot3dBlock> grid_blocks(const Linking& linking, const Coordinates& 
 }
 
 void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlock>& blocks) {
-  std::ofstream out(file);
-  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
   std::string text;
   std::size_t values = 0;
   for (const auto& b : blocks) values += b.x.size() + b.y.size();
@@ -41,8 +40,9 @@ void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlo
       }
     if (col % 4 != 0) text += '\n';
   }
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+  AtomicFile f(file);
+  f.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
+  f.commit();
 }
 
 std::vector<Plot3dBlock> read_plot3d(const std::filesystem::path& file) {

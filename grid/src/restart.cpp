@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/grid/number_text.hpp"
 
@@ -10,8 +11,8 @@ namespace segwave::grid {
 
 void write_restart(const std::filesystem::path& file, const GridSpec& spec, const Linking& linking,
                    const Coordinates& xy) {
-  std::ofstream out(file);
-  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
+  // A later run starts from this file: durable, and either complete or the previous one.
+  AtomicFile f(file, Durability::Durable);
   std::string text = "segwave-restart 1\n" + format_deck(spec) + "mesh\n";
   const auto blocks = grid_blocks(linking, xy);
   std::size_t points = 0;
@@ -29,8 +30,8 @@ void write_restart(const std::filesystem::path& file, const GridSpec& spec, cons
       text += '\n';
     }
   }
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+  f.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
+  f.commit();
 }
 
 RestartState read_restart(const std::filesystem::path& file) {

@@ -5,7 +5,10 @@
 // grid (bench/data/hydrofoil_95k.inp: cases/translating_hydrofoil/make_deck.py with
 // dx=0.0035 q=25 h=9 m=41 p=28 r=9). Impulsive start at U = 0.8 m/s, 5 warm-up steps
 // (the first factorisations, the first waves), then 10 timed steps, with the cases' settings
-// (regeneration to 1e-5 m, the 7-point filter every 5 steps). Release build:
+// (regeneration to 1e-5 m, the 7-point filter every 5 steps). The second argument is the
+// Laplace method: 0 every stage factorised (LaplaceMethod::Factorise, the reference), 1
+// conjugate gradients preconditioned by a kept factorisation (KeptFactorCg, the default).
+// Release build:
 //   build/release/bench/bench_hydrofoil --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -30,6 +33,7 @@ void step_cost(benchmark::State& state) {
                   {2, grid::Side::South}};
   o.body.cut = {{2, grid::Side::East}, {9, grid::Side::South}};
   o.generation.tolerance = 1e-5;  // as the hydrofoil cases
+  o.laplace.method = state.range(1) == 0 ? flow::LaplaceMethod::Factorise : flow::LaplaceMethod::KeptFactorCg;
   FreeSurfaceParameters p;
   p.speed = speed_history(0.8, 0.0);
   p.filter_every = 5;
@@ -60,6 +64,9 @@ void step_cost(benchmark::State& state) {
   state.counters["solve_ms_per_stage"] = 1e3 * (t1.solve_seconds - t0.solve_seconds) / stages;
   state.counters["grid_iterations_per_stage"] = static_cast<double>(t1.grid_iterations - t0.grid_iterations) / stages;
   state.counters["steps"] = static_cast<double>(steps);
+  state.counters["solves_per_stage"] = static_cast<double>(c1.solves - c0.solves) / stages;
+  state.counters["back_substitutions_per_stage"] =
+      static_cast<double>(c1.back_substitutions - c0.back_substitutions) / stages;
   state.counters["factorisations_per_stage"] = static_cast<double>(c1.factorisations - c0.factorisations) / stages;
   state.counters["cg_iterations_per_stage"] = static_cast<double>(c1.iterations - c0.iterations) / stages;
   state.counters["factorise_ms_per_stage"] = 1e3 * (c1.factorise_seconds - c0.factorise_seconds) / stages;
@@ -68,5 +75,5 @@ void step_cost(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(step_cost)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(step_cost)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_MAIN();

@@ -1,4 +1,4 @@
-// The 350 x 100 bump channel for Gmsh (the comparison of bench/run_benchmarks.sh):
+// The 350 x 100 bump channel for Gmsh (the comparison of bench/grid_vs_gmsh.py):
 // one transfinite surface, 350 points on floor and top, 100 up the sides with a
 // progression of 1.05 from the floor, the floor a spline through the bump
 // y = 0.1 sin^2(pi (x - 1)) for 1 < x < 2 on [0, 3] x [0, 1]; quadrilaterals, and

@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libcli11-dev
           libtomlplusplus-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-          libopenblas0-serial python3-matplotlib python3-numpy)
+          libopenblas0-serial python3-matplotlib python3-numpy
+          gmsh)  # gmsh: the grid benchmark's comparison (bench/grid_vs_gmsh.py)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,11 +1,15 @@
 // Flow solver: manufactured solutions on curved, stretched, multi-segment grids and at
 // irregular junctions (second-order phi and gradient), and the circular cylinder with and
-// without circulation (surface velocity against 2U sin(theta) + Gamma / (2 pi a)).
+// without circulation (surface velocity against 2U sin(theta) + Gamma / (2 pi a)); on moving grids, the kept
+// factorisation as the preconditioner of conjugate gradients against the direct solve.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "grid_fixtures.hpp"
 #include "segwave/flow/derived.hpp"
@@ -28,6 +32,16 @@ double mms_source(double x, double y) { return 3 * std::sin(2 * x) * std::cosh(y
 double mms_px(double x, double y) { return 2 * std::cos(2 * x) * std::cosh(y) + 2 * x * y; }
 double mms_py(double x, double y) { return std::sin(2 * x) * std::sinh(y) + x * x; }
 
+// The manufactured problem's source, exact flux and exact values (for Dirichlet sides).
+flow::LaplaceData mms_data(const grid::Linking& L, const grid::Coordinates& xy) {
+  flow::LaplaceData d;
+  d.source = mms_source;
+  d.flux = [](const flow::BoundaryEdge& e, double x, double y) { return mms_px(x, y) * e.nx + mms_py(x, y) * e.ny; };
+  d.dirichlet.resize(static_cast<std::size_t>(L.n_points()));
+  for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = mms_phi(xy.x[g], xy.y[g]);
+  return d;
+}
+
 struct Errors {
   double phi = 0, grad = 0;
   int unknowns = 0;
@@ -39,12 +53,7 @@ Errors mms_errors(const grid::Linking& L, const grid::Coordinates& xy, const flo
                   bool skip_irregular_gradient = false) {
   flow::LaplaceSolver solver(L, sides);
   solver.assemble(xy);
-  flow::LaplaceData d;
-  d.source = mms_source;
-  d.flux = [](const flow::BoundaryEdge& e, double x, double y) { return mms_px(x, y) * e.nx + mms_py(x, y) * e.ny; };
-  d.dirichlet.resize(static_cast<std::size_t>(L.n_points()));
-  for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = mms_phi(xy.x[g], xy.y[g]);
-  const auto phi = solver.solve(d);
+  const auto phi = solver.solve(mms_data(L, xy));
   const auto grad = flow::point_gradient(solver, xy, {phi, {}});
   Errors e;
   e.unknowns = solver.n_unknowns();
@@ -57,34 +66,49 @@ Errors mms_errors(const grid::Linking& L, const grid::Coordinates& xy, const flo
 }
 
 // Quarter annulus 1 < r < 2 with stretched radial lines (ratio ~e^2 between the end
-// spacings), n x n points cut into four segments in four rotations; Dirichlet on the
-// fixed sides of segments 1 and 3, Neumann on those of 2 and 4.
-Errors annulus_mms(int n) {
-  auto F = [n](int I, int J) {
+// spacings), n x n points cut into four segments in four rotations; the radius scaled by
+// 1 + wobble sin(3 theta) t (t the radial parameter, 0 on the inner circle) to move the
+// grid without moving its inner boundary.
+struct Annulus {
+  grid::Linking linking;
+  grid::Coordinates xy;
+};
+Annulus annulus(int n, double wobble = 0.0) {
+  auto F = [n, wobble](int I, int J) {
     const double th = 0.5 * pi * I / (n - 1), t = static_cast<double>(J) / (n - 1);
-    const double r = 1.0 + (std::exp(2.0 * t) - 1.0) / (std::exp(2.0) - 1.0);
+    const double r = (1.0 + (std::exp(2.0 * t) - 1.0) / (std::exp(2.0) - 1.0)) * (1.0 + wobble * std::sin(3 * th) * t);
     return Point{r * std::cos(th), r * std::sin(th)};
   };
   const int h = (n - 1) / 2;
   const auto P = test::partition(n, n, F,
                                  {{0, h + 1, 0, h + 1, 0}, {h, n - 1, 0, h + 1, 1}, {h, n - 1, h, n - 1, 2},
                                   {0, h + 1, h, n - 1, 3}});
-  const grid::Linking L = grid::Linking::build(P.spec);
-  grid::Coordinates xy;
-  xy.x.resize(static_cast<std::size_t>(L.n_points()));
-  xy.y.resize(static_cast<std::size_t>(L.n_points()));
+  Annulus a{grid::Linking::build(P.spec), {}};
+  const grid::Linking& L = a.linking;
+  a.xy.x.resize(static_cast<std::size_t>(L.n_points()));
+  a.xy.y.resize(static_cast<std::size_t>(L.n_points()));
   for (int s = 0; s < L.n_segments(); ++s)
     for (int j = 0; j < L.jl(s); ++j)
       for (int i = 0; i < L.il(s); ++i) {
         const auto [I, J] = P.map[s][j * L.il(s) + i];
         const Point p = F(I, J);
         const int g = L.global(s, i, j);
-        xy.x[g] = p.x, xy.y[g] = p.y;
+        a.xy.x[g] = p.x, a.xy.y[g] = p.y;
       }
+  return a;
+}
+
+// Dirichlet on the fixed sides of segments 1 and 3, Neumann on those of 2 and 4.
+flow::BoundaryConditions annulus_conditions(const grid::Linking& L) {
   flow::BoundaryConditions sides(L.n_segments());
   for (int s : {0, 2})
     for (Side side : grid::all_sides) sides[{s, side}].kind = flow::SideCondition::Kind::Potential;
-  return mms_errors(L, xy, sides);
+  return sides;
+}
+
+Errors annulus_mms(int n) {
+  const Annulus a = annulus(n);
+  return mms_errors(a.linking, a.xy, annulus_conditions(a.linking));
 }
 
 Errors polygon_mms(int N, int n) {
@@ -201,6 +225,49 @@ TEST_P(FlowCylinder, SurfaceVelocityConvergesAtSecondOrder) {
 }
 
 INSTANTIATE_TEST_SUITE_P(WithAndWithoutCirculation, FlowCylinder, ::testing::Values(0.0, -2 * pi));
+
+// A sequence of slightly moved grids (as the stages of a free-surface run): conjugate
+// gradients preconditioned by a kept factorisation give the direct solution of every
+// grid to their tolerance, and factorise fewer times than the grids are assembled.
+TEST(FlowLaplace, KeptFactorisationCgMatchesTheDirectSolveOnMovingGrids) {
+  constexpr int grids = 8;
+  const Annulus start = annulus(65);
+  const grid::Linking& L = start.linking;
+  flow::LaplaceSolver direct(L, annulus_conditions(L)), kept(L, annulus_conditions(L));
+  flow::LaplaceSolveOptions o;
+  o.method = flow::LaplaceMethod::Factorise;
+  direct.set_solve_options(o);
+  o.method = flow::LaplaceMethod::KeptFactorCg;
+  o.tolerance = 1e-10;
+  kept.set_solve_options(o);
+  double worst = 0.0;
+  for (int k = 0; k < grids; ++k) {
+    const grid::Coordinates xy = annulus(65, 2e-3 * k).xy;
+    direct.assemble(xy);
+    kept.assemble(xy);
+    // Two right-hand sides, as a stage's two problems: the manufactured one and its
+    // values doubled on the Dirichlet sides.
+    flow::LaplaceData d2 = mms_data(L, xy);
+    for (double& v : d2.dirichlet) v *= 2.0;
+    const std::vector<flow::LaplaceData> data{mms_data(L, xy), d2};
+    const auto a = direct.solve(data), b = kept.solve(data);
+    for (std::size_t r = 0; r < data.size(); ++r) {
+      double diff = 0.0, scale = 0.0;
+      for (int g = 0; g < L.n_points(); ++g) {
+        diff = std::max(diff, std::abs(a[r][g] - b[r][g]));
+        scale = std::max(scale, std::abs(a[r][g]));
+      }
+      worst = std::max(worst, diff / scale);
+      EXPECT_LE(diff, o.tolerance * scale) << "grid " << k << ", right-hand side " << r;
+    }
+  }
+  const flow::LaplaceSolveCounts c = kept.solve_counts();
+  std::printf("kept factorisation: %ld factorisations, %ld CG iterations for %d grids; worst difference %.2e\n",
+              c.factorisations, c.iterations, grids, worst);
+  EXPECT_EQ(direct.solve_counts().factorisations, grids);
+  EXPECT_LT(c.factorisations, grids);
+  EXPECT_GT(c.iterations, 0);
+}
 
 TEST(FlowLaplace, CartesianCellsGiveTheNinePointStencil) {
   // 3 x 3 unit-spacing grid, Dirichlet on all sides, no source: the Q1 flux form is the

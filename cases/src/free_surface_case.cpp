@@ -126,6 +126,12 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
       problems.push_back(where(file, fsurf) + ": filter_points = " + std::to_string(c.parameters.filter_points) +
                          ": the smoothing filter has 5 or 7 points");
     c.parameters.max_slope = (*fsurf)["max_slope"].value_or(0.6);
+    const std::string laplace = (*fsurf)["laplace_solver"].value_or(std::string("kept_factor"));
+    if (laplace == "kept_factor" || laplace == "direct")
+      c.flow.laplace.method = laplace == "direct" ? flow::LaplaceMethod::Factorise : flow::LaplaceMethod::KeptFactorCg;
+    else
+      problems.push_back(where(file, fsurf) + ": laplace_solver = \"" + laplace +
+                         "\": use \"kept_factor\" or \"direct\"");
     if (const toml::table* body = t["body"].as_table()) {
       c.chord = (*body)["chord"].value_or(1.0);
       if (!(c.chord > 0)) problems.push_back(where(file, body) + ": [body] chord must be positive");

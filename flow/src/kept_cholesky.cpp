@@ -39,15 +39,13 @@ KeptCholesky::KeptCholesky(int n, const std::vector<int>& col_ptr, const std::ve
   double* ax = values();
   std::fill(ax, ax + nnz_, 0.0);
   for (int c = 0; c < n; ++c) ax[col_ptr[c]] = 1.0;  // diagonal first in column
-  // Simplicial factorisation below 5e4 unknowns, supernodal above: the supernodal path
-  // pays for its small dense blocks and OpenMP synchronisation only on small grids
-  // (docs/benchmarks.md, the free-surface step).
+  // Simplicial factorisation below 5e4 unknowns, supernodal above: the supernodal
+  // path's dense blocks pay for themselves only on large systems.
   if (n < 50000) common_.supernodal = CHOLMOD_SIMPLICIAL;
   l_ = cholmod_analyze(a_, &common_);
   SEGWAVE_REQUIRE(l_ && common_.status == CHOLMOD_OK, "flow: CHOLMOD symbolic analysis failed");
   // CHOLMOD's count of the factorisation's flops, weighted by its time per flop relative
-  // to the back-substitution's (about 2.5 on the benchmark grids: simplicial 2.6 at 8.5k
-  // unknowns by instruction counts, supernodal 1.9 at 95k by wall time).
+  // to the back-substitution's (kFactorisationWeight, docs/benchmarks.md).
   factor_cost_ = kFactorisationWeight * common_.fl;
   b_ = cholmod_allocate_dense(static_cast<std::size_t>(n), 2, static_cast<std::size_t>(n), CHOLMOD_REAL, &common_);
   SEGWAVE_REQUIRE(b_, "flow: CHOLMOD could not allocate the right-hand sides");

@@ -104,7 +104,7 @@ ControlSet control_functions(const GridSpec& spec, const Linking& linking, const
       const SideSpec& sd = seg.side(side);
       const int n = seg.n_side_points(side);
       if (sd.kseg == 0) return std::vector<double>(static_cast<std::size_t>(n), 0.0);
-      const auto ids = linking.side_points(sd.kseg - 1, static_cast<Side>(std::abs(sd.ksid)));
+      const auto ids = linking.side_points(SideRef{sd.kseg - 1, static_cast<Side>(std::abs(sd.ksid))});
       std::vector<Point> p;
       for (int g : ids) p.push_back({xy.x[g], xy.y[g]});
       if (sd.ksid < 0) std::reverse(p.begin(), p.end());

@@ -1,11 +1,11 @@
 #pragma once
-/// Elliptic grid generation on a linked segmented grid (seed equations 2-4).
+/// Elliptic grid generation on a linked segmented grid (equations 2-4 of the INMESH report).
 ///
 /// Discrete equations at every interior point (central differences, unit spacing in
 /// computational space, stencil in the host segment):
 ///   alpha (x_xixi + phi x_xi) - 2 beta x_xieta + gamma (x_etaeta + psi x_eta) = 0, same for y,
 /// alpha = x_eta^2 + y_eta^2, beta = x_xi x_eta + y_xi y_eta, gamma = x_xi^2 + y_xi^2.
-/// This is the seed's equation (3) with J^2 P = alpha phi and J^2 Q = gamma psi: the
+/// This is the INMESH report's equation (3) with J^2 P = alpha phi and J^2 Q = gamma psi: the
 /// Thomas-Middlecoff scaling of the control functions, under which a line keeps exactly
 /// the relative spacing of its controlling boundary (phi, psi = 0 is Laplace, P = Q = 0).
 /// Irregular junction points (linking.hpp) satisfy x = mean of their edge neighbours.

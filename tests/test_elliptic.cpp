@@ -65,7 +65,7 @@ class RectangleSplit : public ::testing::TestWithParam<SplitCase> {};
 TEST_P(RectangleSplit, GivesTheUniformGridInEveryOrientation) {
   const auto P = test::partition(17, 11, sheared, GetParam().boxes, 2);
   const Linking L = Linking::build(P.spec);
-  for (SolverKind solver : {SolverKind::PicardLu, SolverKind::Sor}) {
+  for (SolverKind solver : {SolverKind::PicardLu, SolverKind::NewtonKrylov, SolverKind::Sor}) {
     Coordinates xy = initial_coordinates(P.spec, L);
     perturb_free_points(L, xy, 0.02);
     EllipticGenerator gen(L);
@@ -218,7 +218,7 @@ TEST(Elliptic, ControlKeepsTheBoundarySpacingOnInteriorLines) {
   EXPECT_GT(eta_line_deviation(false), 0.05);
 }
 
-TEST(Elliptic, SorAndFastSolverReachTheSameGrid) {
+TEST(Elliptic, SorFastAndNewtonSolversReachTheSameGrid) {
   auto bump = [](int I, int J) {
     const double x = 3.0 * I / 30.0;
     const double floor = (x > 1 && x < 2) ? 0.1 * std::pow(std::sin(std::numbers::pi * (x - 1)), 2) : 0.0;
@@ -231,19 +231,25 @@ TEST(Elliptic, SorAndFastSolverReachTheSameGrid) {
     for (Side side : all_sides)
       if (seg.side(side).fixed()) seg.side(side).kseg = seg.number, seg.side(side).ksid = static_cast<int>(side);
   const Linking L = Linking::build(spec);
-  Coordinates a = initial_coordinates(spec, L), b = a;
+  Coordinates a = initial_coordinates(spec, L), b = a, c = a;
   const ControlSet ctl = control_functions(spec, L, a);
   EllipticGenerator gen(L);
   GenerationOptions o = fast(1e-13);
   ASSERT_TRUE(gen.generate(ctl, a, o).converged);
+  o.solver = SolverKind::NewtonKrylov;
+  ASSERT_TRUE(gen.generate(ctl, c, o).converged);
   o.solver = SolverKind::Sor;
   o.sor_absolute_test = true;
   o.sor.max_iterations = 50000;
   o.sor.relaxation = 1.7;
   ASSERT_TRUE(gen.generate(ctl, b, o).converged);
-  double d = 0;
-  for (int g = 0; g < L.n_points(); ++g) d = std::max(d, std::hypot(a.x[g] - b.x[g], a.y[g] - b.y[g]));
+  double d = 0, dn = 0;
+  for (int g = 0; g < L.n_points(); ++g) {
+    d = std::max(d, std::hypot(a.x[g] - b.x[g], a.y[g] - b.y[g]));
+    dn = std::max(dn, std::hypot(a.x[g] - c.x[g], a.y[g] - c.y[g]));
+  }
   EXPECT_LT(d, 1e-9);
+  EXPECT_LT(dn, 1e-11);  // both to a max point change of 1e-13
 }
 
 TEST(Elliptic, WarmStartFromTheConvergedGridTakesOneStep) {

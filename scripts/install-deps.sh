@@ -5,6 +5,7 @@ packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libc
           libtomlplusplus-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
           libopenblas0-serial python3-matplotlib python3-numpy
           libcgns-dev cgns-convert pybind11-dev python3-dev python3-pytest python3-vtk9
+          gmsh  # the grid benchmark's comparison (bench/grid_vs_gmsh.py)
           clang libclang-rt-14-dev)  # the last two: the fuzz preset (libFuzzer)
 missing=()
 for p in "${packages[@]}"; do

@@ -32,6 +32,7 @@ FlowSurfaceSolver::FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions opt
     if (s.segment >= 0 && s.segment < L.n_segments()) bc[s] = {flow::SideCondition::Kind::Body};
   bc.set(options_.surface, {flow::SideCondition::Kind::Potential});  // phi = phi_s
   lifting_ = std::make_unique<flow::LiftingProblem>(L, std::move(bc), options_.body, grid_->spec().source);
+  lifting_->laplace().set_solve_options(options_.laplace);
 }
 
 WakeStage transport_wake(const std::vector<double>& s, const std::vector<double>& start_jump, double travel) {

@@ -54,6 +54,7 @@ struct FlowSurfaceOptions {
   /// circulation at every stage.
   flow::LiftingBody body;
   grid::GenerationOptions generation;     ///< grid regeneration at every stage
+  flow::LaplaceSolveOptions laplace;      ///< the Laplace solves of every stage
 };
 
 class FlowSurfaceSolver : public SurfaceSolver {
@@ -71,6 +72,7 @@ class FlowSurfaceSolver : public SurfaceSolver {
   bool lifting() const { return lifting_->lifting(); }
   /// Unknowns of the Laplace system (points not on the free surface).
   int n_unknowns() const { return lifting_->laplace().n_unknowns(); }
+  const flow::LaplaceSolver& laplace() const { return lifting_->laplace(); }
   /// Number of points of the wake cut (the size of FreeSurfaceState::wake_jump).
   int n_wake_points() const { return static_cast<int>(lifting_->wake_points().size()); }
   /// Counters for the benchmark: stages solved, grid iterations, seconds per part.

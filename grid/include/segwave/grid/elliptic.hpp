@@ -1,11 +1,11 @@
 #pragma once
-/// Elliptic grid generation on a linked segmented grid (seed equations 2-4).
+/// Elliptic grid generation on a linked segmented grid (equations 2-4 of the INMESH report).
 ///
 /// Discrete equations at every interior point (central differences, unit spacing in
 /// computational space, stencil in the host segment):
 ///   alpha (x_xixi + phi x_xi) - 2 beta x_xieta + gamma (x_etaeta + psi x_eta) = 0, same for y,
 /// alpha = x_eta^2 + y_eta^2, beta = x_xi x_eta + y_xi y_eta, gamma = x_xi^2 + y_xi^2.
-/// This is the seed's equation (3) with J^2 P = alpha phi and J^2 Q = gamma psi: the
+/// This is the INMESH report's equation (3) with J^2 P = alpha phi and J^2 Q = gamma psi: the
 /// Thomas-Middlecoff scaling of the control functions, under which a line keeps exactly
 /// the relative spacing of its controlling boundary (phi, psi = 0 is Laplace, P = Q = 0).
 /// Irregular junction points (linking.hpp) satisfy x = mean of their edge neighbours.
@@ -46,7 +46,13 @@ ControlSet laplace_control(const Linking& linking);
 ///  - PicardLu: lagged-coefficient (Picard) linearisation, its system factorised by
 ///    UMFPACK (LU) and the factorisation kept while it contracts the change (chord
 ///    iteration, also across calls), accelerated by Anderson mixing.
-enum class SolverKind { Sor, PicardLu };
+///  - NewtonKrylov: Newton's method with the exact Jacobian of the coupled (x, y) system,
+///    each step by flexible GMRES as accurate as the residual falls (Eisenstat-Walker),
+///    preconditioned block-diagonally by V-cycles of classical algebraic multigrid
+///    (amg.hpp) of the mean of the Jacobian's x-x and y-y blocks; the hierarchy is kept
+///    (also across calls) until that operator moves by multigrid_renewal; a backtracking
+///    line search on the residual keeps every accepted grid unfolded.
+enum class SolverKind { Sor, PicardLu, NewtonKrylov };
 
 /// One line of the convergence record.
 struct IterationRecord {
@@ -68,6 +74,15 @@ struct GenerationOptions {
   /// PicardLu: a new numeric factorisation is made when the last step contracted the
   /// change by less than this factor (else the previous one is reused, chord iteration).
   double refactor_ratio = 0.7;
+  /// NewtonKrylov: largest relative residual of a Newton step's linear solve.
+  double newton_forcing = 0.1;
+  /// NewtonKrylov: Krylov steps per Newton step at most.
+  int krylov_iterations = 40;
+  /// NewtonKrylov: V-cycles per preconditioner application.
+  int multigrid_cycles = 1;
+  /// NewtonKrylov: the multigrid is rebuilt when an entry of its operator (rows scaled to
+  /// a unit diagonal) has moved by more than this since it was built.
+  double multigrid_renewal = 0.05;
   /// PicardLu: depth of the Anderson acceleration of the fixed-point iteration (0: off).
   int anderson_depth = 4;
   std::ostream* log = nullptr;  ///< convergence record, one line per logged iteration
@@ -110,7 +125,17 @@ class EllipticGenerator {
  private:
   struct Factor;
   GenerationResult generate_sor(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  struct NewtonState;
   GenerationResult generate_picard_lu(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  GenerationResult generate_newton(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  /// Newton system at xy, rows scaled as in assemble_linearised: the Jacobian's four
+  /// blocks on the lagged-coefficient pattern, the right-hand sides, and the matrix of the
+  /// preconditioner: the mean of the x-x and y-y blocks without the derivative of the row
+  /// scale (which is proportional to the residual and may make them indefinite).
+  struct Jacobian {
+    std::vector<double> xx, xy, yx, yy, preconditioner, rx, ry;
+  };
+  void assemble_jacobian(const ControlSet& control, const Coordinates& xy, Jacobian& j) const;
   /// The lagged-coefficient system at xy: CSR values (rows scaled to a unit diagonal) and
   /// the right-hand sides -F(x), -F(y) per unknown.
   void assemble_linearised(const ControlSet& control, const Coordinates& xy, std::vector<double>& values,
@@ -125,6 +150,8 @@ class EllipticGenerator {
   std::vector<int> nb_pos_;    ///< per irregular neighbour entry -> value position, -1 fixed
   std::vector<int> diag_pos_;  ///< per unknown -> value position of the diagonal
   std::unique_ptr<Factor> factor_;
+  std::unique_ptr<NewtonState> newton_;
+  Jacobian jacobian_;
 };
 
 /// Writes the convergence record of a result as a table.

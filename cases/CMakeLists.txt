@@ -23,7 +23,7 @@ if(GIT_FOUND)
 endif()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/segwave_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/segwave_version.hpp @ONLY)
 target_link_libraries(segwave_app PUBLIC segwave::grid segwave::coupling segwave::flow segwave::postprocess segwave::linear CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus segwave_options)
+  PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus MPI::MPI_CXX segwave_options)
 
 add_executable(segwave src/main.cpp)
 target_link_libraries(segwave PRIVATE segwave::app segwave_options)

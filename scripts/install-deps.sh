@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libcli11-dev
           libtomlplusplus-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
           libopenblas0-serial python3-matplotlib python3-numpy
-          libcgns-dev cgns-convert pybind11-dev python3-dev python3-pytest python3-vtk9)
+          libcgns-dev libvtk9-dev libopenmpi-dev openmpi-bin cgns-convert pybind11-dev python3-dev python3-pytest python3-vtk9)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

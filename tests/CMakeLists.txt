@@ -2,7 +2,9 @@ include(GoogleTest)
 file(GLOB segwave_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(segwave_tests ${segwave_test_sources})
 target_link_libraries(segwave_tests PRIVATE segwave::app segwave::grid segwave::flow segwave::coupling segwave::postprocess segwave::linear
-  nlohmann_json::nlohmann_json CGNS::CGNS GTest::gtest_main segwave_options)
+  nlohmann_json::nlohmann_json CGNS::CGNS VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser GTest::gtest_main segwave_options)
 target_compile_definitions(segwave_tests PRIVATE
-  SEGWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEGWAVE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  SEGWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SEGWAVE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  SEGWAVE_EXE="$<TARGET_FILE:segwave>")
+add_dependencies(segwave_tests segwave)  # the sweep tests run the program
 gtest_discover_tests(segwave_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -1,4 +1,9 @@
 #include <gtest/gtest.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStructuredGrid.h>
+#include <vtkXMLStructuredGridReader.h>
 
 #include <cmath>
 #include <numbers>
@@ -350,11 +355,25 @@ TEST(Algebraic3D, RotatedGridAndWriters) {
   EXPECT_DOUBLE_EQ(values[585 + 7], body.y[7]);      // block 1: x then y
   EXPECT_DOUBLE_EQ(values[3 * 585 + 12 + 5], blocks[1].y[5]);  // block 2 y
   segwave::postprocess::write_vts_3d(dir / "body.vts", body, {{"radius", std::vector<double>(585, 1.0)}});
-  std::ifstream vts(dir / "body.vts");
-  std::stringstream text;
-  text << vts.rdbuf();
-  EXPECT_NE(text.str().find("WholeExtent=\"0 8 0 4 0 12\""), std::string::npos);
-  EXPECT_NE(text.str().find("Name=\"radius\""), std::string::npos);
+  vtkNew<vtkXMLStructuredGridReader> reader;  // read back through VTK
+  reader->SetFileName((dir / "body.vts").string().c_str());
+  reader->Update();
+  vtkStructuredGrid* g = reader->GetOutput();
+  ASSERT_NE(g, nullptr);
+  int dims[3];
+  g->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 9);
+  EXPECT_EQ(dims[1], 5);
+  EXPECT_EQ(dims[2], 13);
+  ASSERT_EQ(g->GetNumberOfPoints(), 585);
+  double p[3];
+  g->GetPoint(7 + 9 * 5 * 12, p);
+  const auto q = static_cast<std::size_t>(7 + 9 * 5 * 12);
+  EXPECT_EQ(p[0], body.x[q]);
+  EXPECT_EQ(p[1], body.y[q]);
+  EXPECT_EQ(p[2], body.z[q]);
+  ASSERT_NE(g->GetPointData()->GetArray("radius"), nullptr);
+  EXPECT_EQ(g->GetPointData()->GetArray("radius")->GetTuple1(300), 1.0);
 }
 
 // ------------------------------------------------------------------ the runnable case

@@ -5,6 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cgnslib.h>
+#include <vtkDataArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStructuredGrid.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLMultiBlockDataReader.h>
+#include <vtkXMLUtilities.h>
 
 #include <cmath>
 #include <filesystem>
@@ -544,4 +553,88 @@ TEST(Cgns, GridCommandWritesTheSamePointsAsPlot3d) {
     EXPECT_EQ(zones[s].fields.count("PointKind"), 1u);
   }
   EXPECT_EQ(check_interfaces(zones), 2 * 9);
+}
+
+// A free-surface run (the translating hydrofoil on the coarse Duncan grid, a few steps)
+// writes the grid of its last output step as grid.cgns: the sides named by their roles in the case (free
+// surface, body, wake cut), the potential equal to the last VTK time level's phi, the time
+// series' time values increasing to the end time.
+TEST(Cgns, FreeSurfaceRunNamesItsSidesAndMatchesTheLastVtkLevel) {
+  const fs::path dir = fresh_dir("cgns_free_surface");
+  const fs::path cases = fs::path(SEGWAVE_SOURCE_DIR) / "cases";
+  const std::string deck = (cases / "duncan1983" / "resolution" / "coarse.inp").string();
+  std::ostringstream out, err;
+  ASSERT_EQ(app::run_segwave({"run", (cases / "translating_hydrofoil" / "translating_hydrofoil.toml").string(), "--out",
+                              (dir / "run").string(), "--set", "grid.input=\"" + deck + "\"", "--set",
+                              "free_surface.end_time=0.05", "--set", "free_surface.output_every=2"},
+                             out, err),
+            0)
+      << err.str();
+  const auto zones = read_cgns(dir / "run" / "grid.cgns");
+  std::map<std::string, int> bc_names, family_types;
+  std::map<std::string, int> interface_names;
+  for (const Zone& z : zones) {
+    for (const Bc& b : z.bcs) {
+      ++bc_names[b.name];
+      EXPECT_EQ(b.family, b.name.substr(0, b.family.size())) << b.name;
+      if (b.family == "body") {
+        EXPECT_EQ(b.type, CGNS_ENUMV(BCWall));
+      }
+      if (b.family == "free_surface") {
+        EXPECT_EQ(b.type, CGNS_ENUMV(BCTypeUserDefined));
+      }
+    }
+    for (const Record1to1& r : z.interfaces) ++interface_names[r.name];
+    ASSERT_EQ(z.fields.count("Potential"), 1u) << z.name;
+    ASSERT_EQ(z.fields.count("PointKind"), 1u) << z.name;
+    for (double v : z.fields.at("Potential")) ASSERT_TRUE(std::isfinite(v)) << z.name;
+  }
+  EXPECT_EQ(bc_names["free_surface"], 3);  // one side in each of three segments
+  EXPECT_EQ(bc_names["body"], 5);
+  EXPECT_EQ(interface_names["wake"], 2);   // the cut's two pieces, each named on its own side
+  EXPECT_GT(check_interfaces(zones), 0);
+
+  // The time series: increasing times; its last level is the grid and potential of grid.cgns.
+  vtkSmartPointer<vtkXMLDataElement> pvd;
+  pvd.TakeReference(vtkXMLUtilities::ReadElementFromFile((dir / "run" / "grid.pvd").string().c_str()));
+  ASSERT_NE(pvd, nullptr);
+  vtkXMLDataElement* collection = pvd->FindNestedElementWithName("Collection");
+  ASSERT_NE(collection, nullptr);
+  const int levels = collection->GetNumberOfNestedElements();
+  ASSERT_GE(levels, 2);
+  double previous = -1.0, time = 0.0;
+  for (int k = 0; k < levels; ++k) {
+    ASSERT_TRUE(collection->GetNestedElement(k)->GetScalarAttribute("timestep", time));
+    EXPECT_GT(time, previous);
+    previous = time;
+  }
+  EXPECT_EQ(collection->GetNestedElement(0)->GetScalarAttribute("timestep", time), 1);
+  EXPECT_EQ(time, 0.0);
+  EXPECT_GE(previous, 0.05 - 1e-12);
+  vtkNew<vtkXMLMultiBlockDataReader> reader;
+  reader->SetFileName((dir / "run" / collection->GetNestedElement(levels - 1)->GetAttribute("file")).string().c_str());
+  reader->Update();
+  auto* mb = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  ASSERT_NE(mb, nullptr);
+  ASSERT_EQ(mb->GetNumberOfBlocks(), static_cast<unsigned>(zones.size()));
+  for (unsigned s = 0; s < mb->GetNumberOfBlocks(); ++s) {
+    auto* g = vtkStructuredGrid::SafeDownCast(mb->GetBlock(s));
+    ASSERT_NE(g, nullptr);
+    const Zone& z = zone_named(zones, "segment" + std::to_string(s + 1));  // the library lists zones by name
+    ASSERT_EQ(g->GetNumberOfPoints(), static_cast<vtkIdType>(z.x.size()));
+    vtkDataArray* phi = g->GetPointData()->GetArray("phi");
+    vtkDataArray* kind = g->GetPointData()->GetArray("point_kind");
+    ASSERT_TRUE(phi && kind);
+    for (vtkIdType q = 0; q < g->GetNumberOfPoints(); ++q) {
+      const auto m = static_cast<std::size_t>(q);
+      double p[3];
+      g->GetPoint(q, p);
+      EXPECT_EQ(p[0], z.x[m]);
+      EXPECT_EQ(p[1], z.y[m]);
+      EXPECT_EQ(kind->GetTuple1(q), z.fields.at("PointKind")[m]);
+      if (kind->GetTuple1(q) >= 0) {
+        EXPECT_EQ(phi->GetTuple1(q), z.fields.at("Potential")[m]) << z.name << " " << q;
+      }
+    }
+  }
 }

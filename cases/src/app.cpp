@@ -5,6 +5,7 @@
 #include "linear_command.hpp"
 #include "plot_command.hpp"
 #include "run_command.hpp"
+#include "sweep_command.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave_version.hpp"
 
@@ -31,6 +32,7 @@ int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::os
   subs.push_back(add_run_command(app));
   subs.push_back(add_plot_command(app));
   subs.push_back(add_linear_command(app));
+  subs.push_back(add_sweep_command(app));
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     app.parse(reversed);

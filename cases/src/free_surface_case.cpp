@@ -13,6 +13,7 @@
 #include "grid_input.hpp"
 #include "segment_blocks.hpp"
 #include "segwave/core/error.hpp"
+#include "segwave/postprocess/cgns.hpp"
 #include "segwave/postprocess/plot.hpp"
 #include "segwave/postprocess/reference.hpp"
 #include "segwave/postprocess/vtk.hpp"
@@ -22,11 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string where(const fs::path& file, const toml::node* n) {
-  std::string s = file.string();
-  if (n && n->source().begin.line > 0) s += ":" + std::to_string(n->source().begin.line);
-  return s;
-}
+std::string where(const fs::path& file, const toml::node* n) { return value_source(file.string(), n); }
 
 std::optional<grid::Side> side_named(const std::string& name) {
   for (grid::Side s : grid::all_sides) {
@@ -73,14 +70,10 @@ bool is_free_surface_case(const fs::path& file) {
   }
 }
 
-FreeSurfaceCase read_free_surface_case(const fs::path& file) {
-  toml::table t;
-  try {
-    t = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(file.string(), {file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
-                                     std::string(e.description())});
-  }
+FreeSurfaceCase read_free_surface_case(const CaseInput& case_input) {
+  const fs::path& file = case_input.file;
+  const TomlDocument doc = case_document(case_input);
+  const toml::table& t = doc.table();
   std::vector<std::string> problems;
   FreeSurfaceCase c;
   c.file = file;
@@ -291,10 +284,13 @@ class FreeSurfaceRun {
       surface_ << st.time << ',' << st.x[j] << ',' << st.eta[j] << ',' << st.phi_s[j] << '\n';
     const std::string stem = "grid_" + std::to_string(st.step);
     const std::vector<double>& phi = solver_.potential().phi;
-    postprocess::write_vtm(dir_ / "fields", stem,
-                           segment_blocks(solver_.grid().linking(), solver_.grid().coordinates(), "phi",
-                                          [&phi](int g) { return g >= 0 && !phi.empty() ? phi[g] : 0.0; }));
+    std::vector<postprocess::StructuredBlock> blocks =
+        segment_blocks(solver_.grid().linking(), solver_.grid().coordinates(), "phi",
+                       [&phi](int g) { return g >= 0 && !phi.empty() ? phi[g] : 0.0; });
+    add_point_kinds(blocks, solver_.grid().linking());
+    postprocess::write_vtm(dir_ / "fields", stem, blocks);
     pvd_.push_back({st.time, "fields/" + stem + ".vtm"});
+    write_grid_cgns();
   }
 
   // The progress line on standard error, at most once a second and at the end.
@@ -387,13 +383,42 @@ class FreeSurfaceRun {
     std::ofstream(dir_ / "summary.json") << summary(runtime).dump(2) << "\n";
     plots();
     out_ << "wrote " << (dir_ / "summary.json").string()
-         << ", free_surface.csv, history.csv, forces.csv, grid.pvd, checkpoint.txt\n";
+         << ", free_surface.csv, history.csv, forces.csv, grid.pvd, grid.cgns, checkpoint.txt\n";
     if (!failure_.empty()) {
       err_ << "segwave run: stopped: " << failure_ << "\nthe last good state is in "
            << (dir_ / "checkpoint.txt").string() << "\n";
       return 1;
     }
     return 0;
+  }
+
+  // The grid of the output step in CGNS (replaced at every output step, so it is the last
+  // time level of grid.pvd), its sides named by their roles in the case, with the potential
+  // (one value per grid point: both sides of the wake cut show the A side's; a ghost corner
+  // its inner corner's) and the point kinds.
+  void write_grid_cgns() const {
+    const grid::Linking& L = solver_.grid().linking();
+    postprocess::CgnsContent content;
+    for (const grid::SideRef& s : c_.flow.surface) content.roles.push_back({"free_surface", s});
+    for (const grid::SideRef& s : c_.flow.body.sides) content.roles.push_back({"body", s});
+    for (const grid::SideRef& s : c_.flow.body.cut) content.roles.push_back({"wake", s});
+    const std::vector<double>& phi = solver_.potential().phi;
+    if (!phi.empty()) {
+      postprocess::PointField potential{"Potential", {}};
+      for (int s = 0; s < L.n_segments(); ++s) {
+        std::vector<double> v;
+        for (int j = 0; j < L.jl(s); ++j)
+          for (int i = 0; i < L.il(s); ++i) {
+            int g = L.global(s, i, j);
+            if (g < 0) g = L.global(s, i == 0 ? 1 : i - 1, j == 0 ? 1 : j - 1);
+            v.push_back(phi[static_cast<std::size_t>(g)]);
+          }
+        potential.segments.push_back(std::move(v));
+      }
+      content.fields.push_back(std::move(potential));
+    }
+    content.fields.push_back(postprocess::point_kind_field(L));
+    postprocess::write_cgns(dir_ / "grid.cgns", c_.spec, L, solver_.grid().coordinates(), content);
   }
 
   void plots() {

@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "case_overrides.hpp"
 #include "segwave/coupling/flow_surface.hpp"
 #include "segwave/coupling/free_surface.hpp"
 #include "segwave/grid/spec.hpp"
@@ -42,9 +43,10 @@ struct FreeSurfaceCase {
   double data_unit = 0.01;
 };
 
-/// Reads a free-surface case; the grid input (deck or TOML grid case) is relative to the
-/// case file. Throws InputError listing every problem with file and line.
-FreeSurfaceCase read_free_surface_case(const std::filesystem::path& file);
+/// Reads a free-surface case with its --set overrides (case_overrides.hpp); the grid input
+/// (deck or TOML grid case) is relative to the case file. Throws InputError listing every
+/// problem with file and line.
+FreeSurfaceCase read_free_surface_case(const CaseInput& case_input);
 
 /// True if the TOML file has a [free_surface] table.
 bool is_free_surface_case(const std::filesystem::path& file);

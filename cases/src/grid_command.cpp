@@ -70,9 +70,9 @@ std::string generation_progress(int iteration, int limit, double change, double 
 }
 
 std::vector<postprocess::StructuredBlock> vtk_blocks(const Linking& L, const Coordinates& xy) {
-  // point kinds: 0 fixed, 1 interior, 2 irregular, -1 ghost
-  return segment_blocks(L, xy, "point_kind",
-                        [&L](int g) { return g < 0 ? -1.0 : static_cast<double>(static_cast<int>(L.kind(g))); });
+  std::vector<postprocess::StructuredBlock> blocks = segment_blocks(L, xy);
+  add_point_kinds(blocks, L);
+  return blocks;
 }
 
 int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {

@@ -18,6 +18,7 @@
 #include <toml++/toml.h>
 
 #include "grid_input.hpp"
+#include "case_overrides.hpp"
 #include "segment_blocks.hpp"
 #include "segwave/flow/steady.hpp"
 #include "segwave/grid/coordinates.hpp"
@@ -41,6 +42,7 @@ struct RunOptions {
   std::string out;
   bool no_vtk = false;
   std::string resume;  ///< free-surface cases: checkpoint to continue from
+  std::vector<std::string> overrides;  ///< --set key=value, in order
 };
 
 // A [[boundary]] table: the condition of one fixed side.
@@ -82,11 +84,7 @@ struct Reader {
   std::string source;
   std::vector<std::string> problems;
   void add(const toml::node* n, const std::string& msg) {
-    std::ostringstream m;
-    m << source;
-    if (n && n->source().begin.line > 0) m << ":" << n->source().begin.line;
-    m << ": " << msg;
-    problems.push_back(m.str());
+    problems.push_back(value_source(source, n) + ": " + msg);
   }
   template <class T>
   void get(const toml::table& t, const char* key, T& value, const std::string& where) {
@@ -145,15 +143,11 @@ std::vector<grid::SideRef> side_list(const toml::node* n, const std::string& whe
   return out;
 }
 
-FlowCase read_case(const fs::path& file) {
+FlowCase read_case(const CaseInput& input) {
+  const fs::path& file = input.file;
   Reader r{file.string(), {}};
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(file.string(), {file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
-                                     std::string(e.description())});
-  }
+  const TomlDocument doc = case_document(input);
+  const toml::table& root = doc.table();
   FlowCase c;
   r.unknown_keys(root, {"stream", "body", "grid", "boundary", "wake"}, "case");
   if (auto* t = root["stream"].as_table()) {
@@ -346,7 +340,7 @@ void check_against_grid(const FlowCase& c, const grid::GridSpec& spec, const std
 // the grid, the flow problem), solve, output (summary, body surface, fields).
 class SteadyRun {
  public:
-  SteadyRun(const RunOptions& opt, std::ostream& out) : opt_(opt), out_(out), c_(read_case(opt.input)) {}
+  SteadyRun(const RunOptions& opt, std::ostream& out) : opt_(opt), out_(out), c_(read_case({opt.input, opt.overrides})) {}
 
   int run() {
     setup();
@@ -521,6 +515,7 @@ class SteadyRun {
       const int g = global(p);
       return std::array<double, 2>{r.velocity.x[g], r.velocity.y[g]};
     });
+    add_point_kinds(blocks, L);
     return blocks;
   }
 
@@ -553,12 +548,23 @@ Subcommand add_run_command(CLI::App& parent) {
   sub->add_option("--out", opt->out, "output directory")->required();
   sub->add_flag("--no-vtk", opt->no_vtk, "skip the VTK field output");
   sub->add_option("--resume", opt->resume, "free-surface cases: continue from this checkpoint.txt");
+  sub->add_option("--set", opt->overrides,
+                  "override a case key, checked as in the file: --set free_surface.speed=0.9 (repeatable;\n"
+                  "strings in TOML quotes: --set 'grid.input=\"fine.toml\"'); the effective case goes to DIR/case.toml")
+      ->take_all()
+      ->allow_extra_args(false);
   return {sub, [opt](std::ostream& out, std::ostream& err) {
+            const CaseInput input{opt->input, opt->overrides};
             // Cases with a [free_surface] table are time-dependent (docs/free_surface.md).
-            if (is_free_surface_case(opt->input))
-              return run_free_surface_case(read_free_surface_case(opt->input), opt->out, opt->resume, out, err);
+            if (is_free_surface_case(opt->input)) {
+              FreeSurfaceCase c = read_free_surface_case(input);
+              record_effective_case(input, opt->out, out);
+              return run_free_surface_case(std::move(c), opt->out, opt->resume, out, err);
+            }
             (void)err;
-            return SteadyRun(*opt, out).run();
+            SteadyRun run(*opt, out);
+            record_effective_case(input, opt->out, out);
+            return run.run();
           }};
 }
 

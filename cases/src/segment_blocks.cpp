@@ -38,6 +38,13 @@ void add_point_scalar(std::vector<postprocess::StructuredBlock>& blocks, const g
   }
 }
 
+void add_point_kinds(std::vector<postprocess::StructuredBlock>& blocks, const grid::Linking& linking) {
+  add_point_scalar(blocks, linking, "point_kind", [&linking](const grid::LocalPoint& p) {
+    const int g = linking.global(p.segment, p.i, p.j);
+    return g < 0 ? -1.0 : static_cast<double>(static_cast<int>(linking.kind(g)));
+  });
+}
+
 void add_point_vector(std::vector<postprocess::StructuredBlock>& blocks, const grid::Linking& linking,
                       const std::string& field,
                       const std::function<std::array<double, 2>(const grid::LocalPoint& p)>& value) {

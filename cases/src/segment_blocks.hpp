@@ -26,6 +26,8 @@ std::vector<postprocess::StructuredBlock> segment_blocks(const grid::Linking& li
 /// (ghost corners included: the caller decides what they show).
 void add_point_scalar(std::vector<postprocess::StructuredBlock>& blocks, const grid::Linking& linking,
                       const std::string& field, const std::function<double(const grid::LocalPoint& p)>& value);
+/// Adds the field "point_kind": 0 fixed, 1 free (interior), 2 irregular, -1 ghost corner.
+void add_point_kinds(std::vector<postprocess::StructuredBlock>& blocks, const grid::Linking& linking);
 /// The same for a 2D vector field (x and y components).
 void add_point_vector(std::vector<postprocess::StructuredBlock>& blocks, const grid::Linking& linking,
                       const std::string& field,

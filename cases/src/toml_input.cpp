@@ -521,6 +521,7 @@ TomlDocument TomlDocument::parse_file(const fs::path& file) {
 }
 
 const std::string& TomlDocument::source() const { return state_->source; }
+const toml::table& TomlDocument::table() const { return state_->root; }
 const std::vector<std::string>& TomlDocument::problems() const { return state_->problems; }
 void TomlDocument::add_problem(std::string message) { state_->problems.push_back(std::move(message)); }
 
@@ -739,6 +740,30 @@ bool TomlTable::read(std::string_view key, bool& value) {
 }
 
 bool TomlTable::read(std::string_view key, std::string& value) { return read(key, value, {}); }
+
+bool TomlTable::read(std::string_view key, std::vector<std::string>& values) {
+  return read_array(key, values, "an array of strings", [](const toml::node& n, std::string& v) -> Problem {
+    const auto* s = n.as_string();
+    if (!s) return std::string("expected a string, found ") + type_text(n);
+    v = s->get();
+    return std::nullopt;
+  });
+}
+
+bool TomlTable::read_values(std::string_view key, std::vector<std::string>& values) {
+  return read_array(key, values, "an array of values", [](const toml::node& n, std::string& v) -> Problem {
+    if (const auto* d = n.as_floating_point()) {
+      if (!std::isfinite(d->get())) return std::string("expected a finite number");
+      v = number_text(d->get());
+      if (v.find_first_of(".e") == std::string::npos) v += ".0";  // stays a float
+      return std::nullopt;
+    }
+    if (!n.as_string() && !n.as_integer() && !n.as_boolean())
+      return std::string("expected a number, a string or true/false, found ") + type_text(n);
+    v = value_text(n);
+    return std::nullopt;
+  });
+}
 
 bool TomlTable::read(std::string_view key, std::string& value, std::initializer_list<std::string_view> choices) {
   return read_one(key, value, [&](const toml::node& n, std::string& v) -> Problem {

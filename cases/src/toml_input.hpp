@@ -129,6 +129,11 @@ class TomlTable {
   bool read(std::string_view key, std::vector<double>& values, Bounds bounds = Bounds::any());
   /// An array of [x, y] points.
   bool read(std::string_view key, std::vector<grid::Point>& values, Bounds bounds = Bounds::any());
+  /// An array of strings.
+  bool read(std::string_view key, std::vector<std::string>& values);
+  /// An array of plain values (finite numbers, strings, booleans), each as TOML text
+  /// ("0.5", "3", "\"fine.inp\"", "true"): values handed on as they were written.
+  bool read_values(std::string_view key, std::vector<std::string>& values);
   /// A side: "east", "north", "west", "south" (any case) or its INMESH number 1..4.
   bool read(std::string_view key, grid::Side& value);
   /// A side reference [segment, "side"] with a 1-based segment (1..n_segments when
@@ -209,6 +214,9 @@ class TomlDocument {
 
   TomlTable root();
   const std::string& source() const;
+  /// The parsed table with the overrides applied (for readers that walk it themselves and
+  /// for writing the effective input back out).
+  const toml::table& table() const;
 
   /// The problems recorded so far.
   const std::vector<std::string>& problems() const;

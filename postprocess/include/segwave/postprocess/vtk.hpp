@@ -1,7 +1,8 @@
 #pragma once
-/// VTK XML writers for ParaView (ASCII, no VTK library needed): one StructuredGrid
-/// (.vts) per segment, gathered in a MultiBlock (.vtm), with scalar and 2D vector point
-/// fields; a .pvd collection for time series.
+/// VTK XML files for ParaView, written with the VTK library: one StructuredGrid (.vts) per
+/// segment (binary appended data, zlib compressed, Float64), gathered in a MultiBlock
+/// (.vtm) that names the blocks, with scalar and 2D vector point fields; a .pvd collection
+/// for time series (time values with all 17 digits).
 #include <array>
 #include <filesystem>
 #include <map>
@@ -21,7 +22,9 @@ struct StructuredBlock {
   std::map<std::string, std::array<std::vector<double>, 2>> point_vectors;
 };
 
-/// Writes `<dir>/<stem>_<k>.vts` for every block and `<dir>/<stem>.vtm` pointing at them.
+/// Writes `<dir>/<stem>_<k>.vts` (k = 1, 2, ...) for every block and `<dir>/<stem>.vtm`
+/// pointing at them, block k named blocks[k].name. Every size is checked before anything is
+/// written.
 /// Throws segwave::Error if a file cannot be written or a field has the wrong size.
 void write_vtm(const std::filesystem::path& dir, const std::string& stem,
                const std::vector<StructuredBlock>& blocks);

@@ -1,6 +1,6 @@
 #pragma once
-/// VTK XML StructuredGrid (.vts, ASCII) for 3D blocks (extent 0..ni-1, 0..nj-1, 0..nk-1),
-/// complementing vtk.hpp, whose StructuredBlock is 2D in extent.
+/// VTK XML StructuredGrid (.vts) for 3D blocks (extent 0..ni-1, 0..nj-1, 0..nk-1), written
+/// by the same VTK-library writer as vtk.hpp (whose StructuredBlock is 2D in extent).
 #include <filesystem>
 #include <map>
 #include <string>

@@ -1,0 +1,133 @@
+// segwave sweep: the product of two parameter lists over a small NACA 0012 case, run two at a
+// time and under mpirun -n 2 to the same table; the figures against invariants of the flow
+// (no lift at zero incidence, circulation linear in the speed, lift coefficient independent
+// of it); resuming skips finished points; bad sweep files are refused whole.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+
+namespace fs = std::filesystem;
+namespace app = segwave::app;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / "sweep" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string text_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path write_sweep(const fs::path& dir) {
+  const fs::path file = dir / "sweep.toml";
+  std::ofstream(file) << "base = \"" << (fs::path(SEGWAVE_SOURCE_DIR) / "cases/naca0012_steady/input.toml").string()
+                      << "\"\n"
+                         "set = [\"body.points=48\", \"grid.radial_points=31\"]\n"
+                         "figures = [\"lift_coefficient\", \"circulation\", \"drag_coefficient\"]\n"
+                         "[[parameter]]\nkey = \"body.alpha_deg\"\nvalues = [0.0, 2.0, 4.0]\n"
+                         "[[parameter]]\nkey = \"stream.speed\"\nvalues = [1.0, 2]\n";
+  return file;
+}
+
+int sweep(const std::vector<std::string>& args, std::string* out_text = nullptr, std::string* err_text = nullptr) {
+  std::ostringstream out, err;
+  std::vector<std::string> a{"sweep"};
+  a.insert(a.end(), args.begin(), args.end());
+  a.insert(a.end(), {"--program", SEGWAVE_EXE});
+  const int rc = app::run_segwave(a, out, err);
+  if (out_text) *out_text = out.str();
+  if (err_text) *err_text = err.str();
+  return rc;
+}
+
+}  // namespace
+
+TEST(Sweep, ProductRunsTwoAtATimeResumesAndGivesTheSameTableUnderMpi) {
+  const fs::path dir = fresh_dir("product");
+  const fs::path file = write_sweep(dir);
+  std::string out, err;
+  ASSERT_EQ(sweep({file.string(), "--out", (dir / "j2").string(), "-j", "2"}, &out, &err), 0) << err;
+  std::ifstream in(dir / "j2" / "sweep.json");
+  const auto table = nlohmann::json::parse(in);
+  ASSERT_EQ(table["points"].size(), 6u);  // 3 incidences x 2 speeds, the speed fastest
+  std::map<std::pair<double, double>, nlohmann::json> figures;
+  for (const auto& p : table["points"]) {
+    ASSERT_EQ(p["exit"], 0) << p.dump();
+    const double alpha = p["parameters"]["body.alpha_deg"], speed = p["parameters"]["stream.speed"];
+    figures[std::pair{alpha, speed}] = p["figures"];
+    // the row is the point's own summary
+    std::ifstream s(dir / "j2" / p["dir"].get<std::string>() / "summary.json");
+    const auto summary = nlohmann::json::parse(s);
+    for (const char* f : {"lift_coefficient", "circulation", "drag_coefficient"}) EXPECT_EQ(p["figures"][f], summary[f]);
+  }
+  EXPECT_EQ(table["points"][1]["parameters"]["stream.speed"], 2);
+  EXPECT_EQ(table["points"][2]["parameters"]["body.alpha_deg"], 2.0);
+  const auto figure = [&figures](double alpha, double speed, const char* name) {
+    return figures[std::pair{alpha, speed}][name].get<double>();
+  };
+  for (double speed : {1.0, 2.0}) EXPECT_LT(std::abs(figure(0.0, speed, "lift_coefficient")), 1e-9);
+  for (double alpha : {2.0, 4.0}) {
+    EXPECT_NEAR(figure(alpha, 2.0, "circulation") / figure(alpha, 1.0, "circulation"), 2.0, 1e-10) << alpha;
+    EXPECT_NEAR(figure(alpha, 2.0, "lift_coefficient"), figure(alpha, 1.0, "lift_coefficient"), 1e-10) << alpha;
+    EXPECT_GT(figure(alpha, 1.0, "lift_coefficient"), 0.0);
+  }
+  EXPECT_GT(figure(4.0, 1.0, "lift_coefficient"), figure(2.0, 1.0, "lift_coefficient"));
+  const std::string csv = text_of(dir / "j2" / "sweep.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "point,dir,body.alpha_deg,stream.speed,exit,lift_coefficient,circulation,drag_coefficient");
+
+  // Run again: every point is finished and skipped, the table is the same; a point whose
+  // status is gone runs again.
+  ASSERT_EQ(sweep({file.string(), "--out", (dir / "j2").string(), "-j", "2"}, &out, &err), 0) << err;
+  std::size_t skipped = 0;
+  for (std::size_t at = out.find("finished earlier, skipped"); at != std::string::npos;
+       at = out.find("finished earlier, skipped", at + 1))
+    ++skipped;
+  EXPECT_EQ(skipped, 6u) << out;
+  EXPECT_EQ(text_of(dir / "j2" / "sweep.csv"), csv);
+  fs::remove(dir / "j2" / "point_003" / "status.json");
+  ASSERT_EQ(sweep({file.string(), "--out", (dir / "j2").string(), "-j", "2"}, &out, &err), 0) << err;
+  EXPECT_NE(out.find("point_003: completed"), std::string::npos) << out;
+  EXPECT_EQ(out.find("point_002: completed"), std::string::npos) << out;
+  EXPECT_EQ(text_of(dir / "j2" / "sweep.csv"), csv);
+
+  // mpirun -n 2: the points spread over two ranks, rank 0 gathers the same table.
+  const std::string command = std::string("mpirun -n 2 --allow-run-as-root --oversubscribe ") + SEGWAVE_EXE +
+                              " sweep " + file.string() + " --out " + (dir / "mpi").string() + " -j 1 > " +
+                              (dir / "mpi.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << text_of(dir / "mpi.log");
+  EXPECT_EQ(text_of(dir / "mpi" / "sweep.csv"), csv) << text_of(dir / "mpi.log");
+  EXPECT_NE(text_of(dir / "mpi.log").find("over 2 MPI ranks"), std::string::npos) << text_of(dir / "mpi.log");
+}
+
+TEST(Sweep, BadSweepFilesAreRefusedWholeAndWriteNothing) {
+  const fs::path dir = fresh_dir("bad");
+  std::ofstream(dir / "bad.toml") << "base = \"missing.toml\"\ncombine = \"zip\"\nfigure = [\"cl\"]\n"
+                                     "[[parameter]]\nkey = \"body.alpha_deg\"\nvalues = [1.0, 2.0]\n"
+                                     "[[parameter]]\nkey = \"stream.speed\"\nvalues = [1.0, [2.0]]\n"
+                                     "[[parameter]]\nkey = \"stream..speed\"\nvalues = [1.0]\n";
+  std::string out, err;
+  EXPECT_EQ(sweep({(dir / "bad.toml").string(), "--out", (dir / "out").string()}, &out, &err), 1);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  for (const char* expected : {"bad.toml:1: base", "no case file", "figure = [\"cl\"]: unknown key",
+                               "parameter[2].values[2] = [2]: expected a number, a string or true/false, found an array",
+                               "stream..speed\": not a dotted case key", "needs lists of one length"})
+    EXPECT_NE(err.find(expected), std::string::npos) << expected << "\n" << err;
+}

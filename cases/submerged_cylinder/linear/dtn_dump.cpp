@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const app::FreeSurfaceCase c = app::read_free_surface_case(argv[1]);
+    const app::FreeSurfaceCase c = app::read_free_surface_case({argv[1], {}});
     coupling::MovingGrid grid(c.spec, c.flow.surface, c.flow.generation);
     const grid::Linking& L = grid.linking();
     flow::BoundaryConditions bc(L.n_segments());

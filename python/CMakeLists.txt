@@ -20,5 +20,5 @@ foreach(test_file IN LISTS segwave_python_tests)
     COMMAND ${SEGWAVE_PYTHON} -m pytest -q -p no:cacheprovider ${test_file}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.${test_name} PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SEGWAVE_EXE=$<TARGET_FILE:segwave>;SEGWAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEGWAVE_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test_output/python")
+    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SEGWAVE_PROGRAM=$<TARGET_FILE:segwave>;SEGWAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEGWAVE_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test_output/python")
 endforeach()

@@ -10,7 +10,7 @@ import pytest
 import segwave
 
 SOURCE_DIR = pathlib.Path(os.environ["SEGWAVE_SOURCE_DIR"])
-SEGWAVE_EXE = os.environ["SEGWAVE_EXE"]
+SEGWAVE_PROGRAM = os.environ["SEGWAVE_PROGRAM"]
 OUTPUT_DIR = pathlib.Path(os.environ["SEGWAVE_TEST_OUTPUT"])
 
 
@@ -26,7 +26,7 @@ def out_dir(request):
 
 def run_segwave(*args):
     """Runs the segwave program; returns its stdout, failing the test on a non-zero status."""
-    r = subprocess.run([SEGWAVE_EXE, *map(str, args)], capture_output=True, text=True)
+    r = subprocess.run([SEGWAVE_PROGRAM, *map(str, args)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     return r.stdout
 

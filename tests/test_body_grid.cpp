@@ -11,12 +11,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 
 #include "case_harness.hpp"
 #include "commands.hpp"
 #include "segwave/core/error.hpp"
+#include "segwave/coupling/moving_grid.hpp"
 #include "segwave/grid/body_grid.hpp"
 #include "segwave/grid/deck.hpp"
 #include "segwave/grid/elliptic.hpp"
@@ -216,6 +218,37 @@ TEST(BodyGrid, IsAFixedPointOfTheGeneratorAndItsRolesAreTheBoundary) {
   EXPECT_EQ(g.quality.grid.overall.n_folded, 0);
 }
 
+// Four levels of Duncan's geometry (NACA 0012, 0.203 m, 5 deg, 0.21 m deep) in a family with
+// 0.08 m surface spacing and 48 body points at level 0, so that levels 1 to 3 have the counts
+// of levels 0 to 2 of the cases' family (0.04 m, 96 body points; its level 3, 439 000 points,
+// takes minutes: docs/grid.md). Every level generates, no cell folds, the cells on the body
+// reach the trailing edge's geometric limit (within 3 %) and the body points double.
+TEST(BodyGridDuncanLevels, FourLevelsGenerateWithoutFoldingAtTheBody) {
+  int previous_body = 0;
+  for (int level = 0; level <= 3; ++level) {
+    BodyGridParameters p = duncan(0.08, 48);
+    p.level = level;
+    SCOPED_TRACE("level " + std::to_string(level));
+    const BodyGrid g = grid::build_body_grid(p);
+    const auto& q = g.quality;
+    std::printf("Duncan level %d: %7d points, %4d body points, %4d stations, %3d layers; min scaled J %.4f (%s), "
+                "on the body %.4f (trailing-edge limit %.4f), max skew at the body %.2f deg, max aspect %.0f\n",
+                level, g.grid.linking.n_points(), g.layout.body_points, g.layout.surface_stations,
+                g.layout.layer_rows, q.grid.overall.min_scaled_jacobian, q.grid.overall.worst_scaled_cell.c_str(),
+                q.body_cells.min_scaled_jacobian, q.trailing_edge_limit, q.body_cells.max_boundary_skew_deg,
+                q.grid.overall.max_aspect_ratio);
+    EXPECT_EQ(q.grid.overall.n_folded, 0);
+    EXPECT_EQ(q.body_cells.n_folded, 0);
+    EXPECT_GE(q.body_cells.min_scaled_jacobian, 0.97 * q.trailing_edge_limit);
+    EXPECT_GE(q.grid.overall.min_scaled_jacobian, 0.03);
+    EXPECT_EQ(g.layout.body_points, 48 << level);
+    if (level > 0) {
+      EXPECT_EQ(g.layout.body_points, 2 * previous_body);
+    }
+    previous_body = g.layout.body_points;
+  }
+}
+
 TEST(BodyGrid, ParametersThatCannotBeGriddedAreNamed) {
   auto problems = [](const BodyGridParameters& p) {
     try {
@@ -285,6 +318,82 @@ TEST(BodyGridCommand, WritesTheDeckTheGridAndTheRoles) {
   std::ofstream(dir / "bad.toml") << "[body_grid]\nsection = \"naca\"\nchord = -1\ndepht = 0.2\n";
   std::ostringstream out3, err3;
   EXPECT_EQ(app::run_segwave({"body-grid", (dir / "bad.toml").string(), "--out", (dir / "bad").string()}, out3, err3), 1);
-  EXPECT_NE(err3.str().find("bad.toml:4: body_grid: unknown keyword 'depht'"), std::string::npos) << err3.str();
+  EXPECT_NE(err3.str().find("bad.toml:3: body_grid.chord = -1: must be > 0"), std::string::npos) << err3.str();
+  EXPECT_NE(err3.str().find("bad.toml:4: body_grid.depht = 0.2: unknown key"), std::string::npos) << err3.str();
   EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
+// A free-surface case file with a [body_grid] table needs no deck: the sides' roles come
+// from the builder; [grid] keeps only the regeneration's keys. Every problem is named with
+// its file and line, the builder's with the table, and nothing is written.
+TEST(BodyGridCase, FreeSurfaceCaseFileWithoutADeck) {
+  const fs::path dir = case_harness::test_output_dir("body_grid_case");
+  const std::string tail = "[free_surface]\nspeed = 0.8\nend_time = 0.05\n";
+  std::ofstream(dir / "bad.toml") << "[grid]\ninput = \"x.inp\"\ntolerance = 1e-5\n\n[body_grid]\ndigits = \"0012\"\n"
+                                     "depht = 0.2\n\n" << tail;
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_segwave({"run", (dir / "bad.toml").string(), "--out", (dir / "bad").string()}, out, err), 1);
+  EXPECT_NE(err.str().find("bad.toml:2: grid.input: not with [body_grid]"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("bad.toml:7: body_grid.depht = 0.2: unknown key"), std::string::npos) << err.str();
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+
+  std::ofstream(dir / "shallow.toml") << "[body_grid]\ndepth = 0.005\nsurface_spacing = 0.08\nbody_points = 48\n\n"
+                                      << tail;
+  std::ostringstream out2, err2;
+  EXPECT_EQ(app::run_segwave({"run", (dir / "shallow.toml").string(), "--out", (dir / "shallow").string()}, out2, err2),
+            1);
+  EXPECT_NE(err2.str().find("shallow.toml: [body_grid]: NACA 0012 reaches y = "), std::string::npos) << err2.str();
+  EXPECT_NE(err2.str().find("above the still surface"), std::string::npos) << err2.str();
+  EXPECT_FALSE(fs::exists(dir / "shallow"));
+
+  // A short run on the built grid: the deck is written beside the outputs and the summary
+  // records the grid.
+  std::ofstream(dir / "good.toml") << "[body_grid]\nsurface_spacing = 0.08\nbody_points = 48\n\n"
+                                   << "[free_surface]\nspeed = 0.8\nramp = 0.5\nend_time = 0.1\n";
+  std::ostringstream out3, err3;
+  ASSERT_EQ(app::run_segwave({"run", (dir / "good.toml").string(), "--out", (dir / "good").string()}, out3, err3), 0)
+      << err3.str();
+  EXPECT_TRUE(fs::exists(dir / "good" / "grid.inp"));
+  const auto j = case_harness::read_summary(dir / "good");
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["body_grid"]["body_points"], 48);
+}
+
+// The moving grid of a built grid regenerates the part outside the held layers only: with
+// the still surface a regeneration moves nothing, and with a wave of 1 cm on the surface the
+// grid does not fold and no layer point moves (bit for bit).
+TEST(BodyGridMoving, RegenerationKeepsTheLayers) {
+  const BodyGrid g = grid::build_body_grid(duncan(0.05, 64));
+  grid::GenerationOptions o;
+  o.tolerance = 1e-9;
+  coupling::MovingGrid mg(g.grid, g.outer, g.outer_point, g.roles.free_surface, o);
+  const std::vector<double> still(mg.stations().size(), 0.0);
+  mg.regenerate(still);
+  double moved = 0;
+  for (std::size_t k = 0; k < g.grid.xy.x.size(); ++k)
+    moved = std::max(moved, std::hypot(mg.coordinates().x[k] - g.grid.xy.x[k], mg.coordinates().y[k] - g.grid.xy.y[k]));
+  EXPECT_LT(moved, 1e-8);
+  std::vector<double> eta;
+  for (double x : mg.stations()) eta.push_back(0.01 * std::sin(2 * std::numbers::pi * x / 0.4));
+  for (int k = 1; k <= 4; ++k) {  // the wave grows to 4 cm
+    std::vector<double> e = eta;
+    for (double& v : e) v *= k;
+    ASSERT_NO_THROW(mg.regenerate(e)) << "amplitude " << k << " cm";
+  }
+  int layer_points = 0, layer_moved = 0;
+  const grid::Linking& L = g.grid.linking;
+  for (int s = 0; s < 5; ++s)
+    for (int j = 0; j <= g.layout.layer_rows; ++j)
+      for (int i = 0; i < L.il(s); ++i) {
+        const int p = L.global(s, i, j);
+        if (p < 0) continue;
+        ++layer_points;
+        layer_moved += mg.coordinates().x[p] != g.grid.xy.x[p] || mg.coordinates().y[p] != g.grid.xy.y[p];
+      }
+  EXPECT_GT(layer_points, 0);
+  EXPECT_EQ(layer_moved, 0);
+  double top = 0;  // the largest move anywhere, against the wave's 4 cm
+  for (std::size_t k = 0; k < g.grid.xy.x.size(); ++k)
+    top = std::max(top, std::hypot(mg.coordinates().x[k] - g.grid.xy.x[k], mg.coordinates().y[k] - g.grid.xy.y[k]));
+  EXPECT_NEAR(top, 0.04, 1e-3);
 }

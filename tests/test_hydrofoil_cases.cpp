@@ -1,7 +1,7 @@
 // The lifting free-surface cases in cut-down form: the
 // translating hydrofoil (the INMESH report's Figure 8) and Duncan's (1983) hydrofoil, both on the coarse
-// grid of the Duncan resolution study (0.04 m surface spacing, 2 117 points), and resuming
-// a lifting run from its checkpoint.
+// level of the Duncan resolution study (the body grid's level 0: 0.04 m surface spacing, 96
+// body points, 7 220 points), and resuming a lifting run from its checkpoint.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,14 +21,18 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path cases = fs::path(SEGWAVE_SOURCE_DIR) / "cases";
-const std::string coarse_deck = (cases / "duncan1983" / "resolution" / "coarse.inp").string();
 
 fs::path fresh(const std::string& name) { return case_harness::test_output_dir("hydrofoil_" + name); }
 
-fs::path translating(const fs::path& dir, double end_time) {
+// The committed case on level 0 of its grid, to end_time; the grid regenerated to
+// `tolerance` (m) at every stage.
+fs::path translating(const fs::path& dir, double end_time, double tolerance = 1e-5) {
+  std::ostringstream tol;
+  tol << "tolerance = " << tolerance;
   return case_harness::case_variant(cases / "translating_hydrofoil" / "translating_hydrofoil.toml", dir,
                                     "translating_" + std::to_string(end_time) + ".toml",
-                                    {{"input = ", "input = \"" + coarse_deck + "\""},
+                                    {{"tolerance = ", tol.str()},
+                                     {"level = ", "level = 0"},
                                      {"end_time = ", "end_time = " + std::to_string(end_time)},
                                      {"output_every = ", "output_every = 20"}});
 }
@@ -83,10 +87,12 @@ TEST(TranslatingHydrofoilCase, CutDownImpulsiveStartBuildsCirculationAndWaves) {
 
 TEST(TranslatingHydrofoilCase, ResumedLiftingRunEqualsTheUninterruptedRun) {
   const fs::path dir = fresh("resume");
-  ASSERT_EQ(run({"run", translating(dir, 0.6).string(), "--out", (dir / "full").string()}), 0);
-  ASSERT_EQ(run({"run", translating(dir, 0.3).string(), "--out", (dir / "half").string()}), 0);
+  // The resumed run's grid starts from the built grid, not from the last grid of the
+  // interrupted run: regenerated to 1e-7 m, that warm start changes the flow by less than 1e-9.
+  ASSERT_EQ(run({"run", translating(dir, 0.6, 1e-7).string(), "--out", (dir / "full").string()}), 0);
+  ASSERT_EQ(run({"run", translating(dir, 0.3, 1e-7).string(), "--out", (dir / "half").string()}), 0);
   std::string err;
-  ASSERT_EQ(run({"run", translating(dir, 0.6).string(), "--out", (dir / "resumed").string(), "--resume",
+  ASSERT_EQ(run({"run", translating(dir, 0.6, 1e-7).string(), "--out", (dir / "resumed").string(), "--resume",
                  (dir / "half" / "checkpoint.txt").string()},
                 &err),
             0)
@@ -103,7 +109,6 @@ TEST(TranslatingHydrofoilCase, ResumedLiftingRunEqualsTheUninterruptedRun) {
   }
   for (std::size_t k = 0; k < a.wake_jump.size(); ++k) d_wake = std::max(d_wake, std::abs(a.wake_jump[k] - b.wake_jump[k]));
   std::printf("resume: max differences eta %.2e m, phi_s %.2e, wake %.2e m^2/s\n", d_eta, d_phi, d_wake);
-  // Only the grid's warm start differs (regenerated to 1e-7 m at every stage).
   EXPECT_LT(d_eta, 1e-9);
   EXPECT_LT(d_phi, 1e-9);
   EXPECT_LT(d_wake, 1e-9);
@@ -111,16 +116,16 @@ TEST(TranslatingHydrofoilCase, ResumedLiftingRunEqualsTheUninterruptedRun) {
 }
 
 TEST(DuncanCase, CutDownRunAgainstTheMeasuredProfile) {
-  // The coarse grid of the resolution study to 8 s (the full case: the medium grid to
-  // 12 s). Tolerances the full case beats (docs/validation.md: wavelength -11.1 %, first
-  // trough -13.6 %, first wave height -6.9 % against Duncan's measurement); the coarse
-  // grid at 8 s gives wavelength -8.8 %, first trough +12.2 %, wave height -2.2 % (its
-  // train is not yet steady near the end of the window, and its first trough is deeper).
+  // The coarse level of the resolution study (level 0 of the body grid: 0.04 m surface
+  // spacing, 96 body points, 7 220 points) to 8 s (the full case: level 1 to 12 s).
+  // Tolerances the full case on the make_deck.py deck beats (docs/validation.md: wavelength
+  // -11.1 %, first trough -13.6 %, first wave height -6.9 % against Duncan's measurement);
+  // this run gives wavelength -8.9 %, first trough -4.2 %, wave height -5.2 %, C_L 0.752
+  // over 6 to 8 s (its train is not yet steady near the end of the window).
   const fs::path dir = fresh("duncan");
   const fs::path file = case_harness::case_variant(
       cases / "duncan1983" / "resolution" / "coarse.toml", dir, "duncan_coarse.toml",
-      {{"input = ", "input = \"" + coarse_deck + "\""},
-       {"data = ", "data = \"" + (cases / "duncan1983" / "duncan1983_h21cm.txt").string() + "\""},
+      {{"data = ", "data = \"" + (cases / "duncan1983" / "duncan1983_h21cm.txt").string() + "\""},
        {"end_time = ", "end_time = 8.0"},
        {"output_every = ", "output_every = 400"}});
   std::string err;

@@ -89,7 +89,7 @@ TEST(ReproducingControl, MakesAnyValidGridAFixedPoint) {
     inner.push_back({std::cos(t), 0.5 * std::sin(t)});  // an ellipse, not a conformal grid
     outer.push_back({4 * std::cos(t), 4 * std::sin(t)});
   }
-  const grid::GeneratedGrid g = grid::make_o_grid(inner, {0, 0}, 4.0, m, false).grid;
+  const grid::GeneratedGrid g = grid::make_o_grid(inner, {0, 0}, 4.0, m, grid::OGridAnnulus::BarycentricFill).grid;
   EXPECT_LT(regeneration_move(g), 1e-10);
 }
 
@@ -103,7 +103,7 @@ TEST(OGrid, JoukowskiAt384PointsGeneratesAtEveryRatioAndFarField) {
   for (double ratio : {2.0, 3.5})
     for (double far : {50.0, 200.0}) {
       SCOPED_TRACE("generated_ratio " + std::to_string(ratio) + ", far field " + std::to_string(far));
-      const grid::OGrid og = grid::make_o_grid(body, {0, 0}, far * chord, 308, true, ratio);
+      const grid::OGrid og = grid::make_o_grid(body, {0, 0}, far * chord, 308, grid::OGridAnnulus::Generated, ratio);
       const grid::GridQuality q = grid::grid_quality(og.grid.spec, og.grid.linking, og.grid.xy);
       std::printf("ratio %.1f, far field %3.0f chords: %d layer rings, %d generated, %d iterations, min scaled J %.3g\n",
                   ratio, far, og.layer_rings, og.generated_rings, og.grid.generation.iterations,
@@ -113,7 +113,7 @@ TEST(OGrid, JoukowskiAt384PointsGeneratesAtEveryRatioAndFarField) {
       EXPECT_LT(regeneration_move(og.grid), 1e-8);
     }
   try {
-    grid::make_o_grid(body, {0, 0}, 50 * chord, 308, true, 1.5);
+    grid::make_o_grid(body, {0, 0}, 50 * chord, 308, grid::OGridAnnulus::Generated, 1.5);
     FAIL() << "generated_ratio 1.5 accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("generated_ratio = 1.500000"), std::string::npos) << e.what();
@@ -121,13 +121,30 @@ TEST(OGrid, JoukowskiAt384PointsGeneratesAtEveryRatioAndFarField) {
   }
 }
 
-// The same section from 96 to 384 body points generates at generated_ratio 2.5 (768 in the
-// study of docs/grid.md).
+// The same section from 96 to 384 body points generates at generated_ratio 2.5 without a
+// fold. Its trailing edge is a cusp (the surfaces meet at zero angle), so the corner angle of
+// the two cells at the edge is about the angle the surfaces turn over one body interval: the
+// smallest scaled Jacobian, at those cells, halves with each doubling of the body points, and
+// nowhere else is smaller. (768 points and the lift against the exact value: docs/grid.md.)
 TEST(OGrid, JoukowskiFrom96To384BodyPoints) {
+  double previous = 0;
   for (int n : {96, 192, 384}) {
-    const grid::OGrid og = grid::make_o_grid(joukowski_points(n, 5.0), {0, 0}, 50.0 * 4.0, n * 4 / 5 + 1, true, 2.5);
+    const grid::OGrid og = grid::make_o_grid(joukowski_points(n, 5.0), {0, 0}, 50.0 * 4.0, n * 4 / 5 + 1,
+                                             grid::OGridAnnulus::Generated, 2.5);
     const grid::GridQuality q = grid::grid_quality(og.grid.spec, og.grid.linking, og.grid.xy);
+    const int body_segment[] = {0};
+    const grid::QualityFigures b = grid::row_band_quality(og.grid.linking, og.grid.xy, body_segment, 0, 1, q.orientation);
+    std::printf("Joukowski, %3d body points: %6d points, min scaled J %.4f (%s), on the body %.4f, max skew at the "
+                "body %.2f deg\n",
+                n, og.grid.linking.n_points(), q.overall.min_scaled_jacobian, q.overall.worst_scaled_cell.c_str(),
+                b.min_scaled_jacobian, b.max_boundary_skew_deg);
     EXPECT_FALSE(q.folded()) << n;
     EXPECT_TRUE(og.grid.generation.converged) << n;
+    EXPECT_EQ(b.n_folded, 0) << n;
+    EXPECT_EQ(q.overall.min_scaled_jacobian, b.min_scaled_jacobian) << n;
+    if (previous > 0) {
+      EXPECT_NEAR(b.min_scaled_jacobian / previous, 0.5, 0.05) << n;
+    }
+    previous = b.min_scaled_jacobian;
   }
 }

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
+#include "body_grid_input.hpp"
 #include "commands.hpp"
 #include "segment_blocks.hpp"
 #include "segwave/core/error.hpp"
@@ -24,7 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using grid::BodyGridParameters;
-using grid::SectionShape;
 
 struct BodyGridOptions {
   std::string input;
@@ -32,92 +31,16 @@ struct BodyGridOptions {
   int level = -1;  // -1: the file's
 };
 
-// The [body_grid] table of a file. Every problem is collected, naming file, line and key.
+// The [body_grid] table of a parameter file or of a free-surface case file (its other
+// tables belong to the case and are not read here).
 BodyGridParameters read_parameters(const fs::path& file) {
-  const std::string source = file.string();
-  toml::table root;
-  try {
-    root = toml::parse_file(source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream m;
-    m << source << ":" << e.source().begin.line << ": " << e.description();
-    throw InputError(source, {m.str()});
-  }
-  std::vector<std::string> problems;
-  auto where = [&](const toml::node* n) {
-    std::ostringstream m;
-    m << source;
-    if (n && n->source().begin.line > 0) m << ":" << n->source().begin.line;
-    return m.str();
-  };
-  const toml::table* t = root["body_grid"].as_table();
-  if (!t) throw InputError(source, {source + ": no [body_grid] table"});
-  for (const auto& [k, v] : root)
-    if (k.str() != "body_grid") problems.push_back(where(&v) + ": unknown table or key '" + std::string(k.str()) + "'");
-  static const std::vector<std::string> known = {
-      "section", "digits", "eps", "delta", "tau_deg", "file", "chord", "radius", "incidence", "depth",
-      "upstream", "downstream", "bottom", "surface_spacing", "body_points", "level", "layer_thickness"};
-  for (const auto& [k, v] : *t)
-    if (std::find(known.begin(), known.end(), std::string(k.str())) == known.end())
-      problems.push_back(where(&v) + ": body_grid: unknown keyword '" + std::string(k.str()) + "'");
-  auto number = [&](const char* key, double& value) {
-    if (const toml::node* n = t->get(key)) {
-      if (auto v = n->value<double>()) value = *v;
-      else problems.push_back(where(n) + ": body_grid." + key + ": expected a number");
-    }
-  };
-  auto integer = [&](const char* key, int& value) {
-    if (const toml::node* n = t->get(key)) {
-      if (auto v = n->value<int64_t>()) value = static_cast<int>(*v);
-      else problems.push_back(where(n) + ": body_grid." + key + ": expected an integer");
-    }
-  };
-  auto text = [&](const char* key, std::string& value) {
-    if (const toml::node* n = t->get(key)) {
-      if (auto v = n->value<std::string>()) value = *v;
-      else problems.push_back(where(n) + ": body_grid." + key + ": expected a string");
-    }
-  };
+  TomlDocument doc = TomlDocument::parse_file(file);
+  TomlTable root = doc.root();
+  for (const std::string& key : root.keys())
+    if (key != "body_grid") root.allow(key);
   BodyGridParameters p;
-  std::string kind = "naca", point_file;
-  text("section", kind);
-  text("digits", p.section.naca);
-  number("eps", p.section.eps);
-  number("delta", p.section.delta);
-  number("tau_deg", p.section.trailing_edge_angle_deg);
-  text("file", point_file);
-  if (kind == "naca") p.section.kind = SectionShape::Kind::Naca;
-  else if (kind == "joukowski") p.section.kind = SectionShape::Kind::Joukowski;
-  else if (kind == "karman_trefftz") p.section.kind = SectionShape::Kind::KarmanTrefftz;
-  else if (kind == "circle") p.section.kind = SectionShape::Kind::Circle;
-  else if (kind == "points") p.section.kind = SectionShape::Kind::PointFile;
-  else
-    problems.push_back(where(t->get("section")) + ": body_grid.section: '" + kind +
-                       "' (need naca, joukowski, karman_trefftz, circle or points)");
-  if (p.section.kind == SectionShape::Kind::PointFile) {
-    if (point_file.empty()) problems.push_back(where(t) + ": body_grid: section = \"points\" needs file = \"...\"");
-    else p.section.file = fs::path(point_file).is_absolute() ? fs::path(point_file) : file.parent_path() / point_file;
-  }
-  number("chord", p.chord);
-  if (const toml::node* n = t->get("radius")) {
-    if (p.section.kind != SectionShape::Kind::Circle)
-      problems.push_back(where(n) + ": body_grid.radius: only for section = \"circle\" (give chord)");
-    else if (t->get("chord"))
-      problems.push_back(where(n) + ": body_grid: give radius or chord (the diameter), not both");
-    double r = 0;
-    number("radius", r);
-    p.chord = 2 * r;
-  }
-  number("incidence", p.incidence_deg);
-  number("depth", p.depth);
-  number("upstream", p.upstream);
-  number("downstream", p.downstream);
-  number("bottom", p.bottom);
-  number("surface_spacing", p.surface_spacing);
-  integer("body_points", p.body_points);
-  integer("level", p.level);
-  number("layer_thickness", p.layer_thickness);
-  if (!problems.empty()) throw InputError(source, std::move(problems));
+  if (const auto t = root.table("body_grid", true)) p = read_body_grid_parameters(*t, file.parent_path());
+  doc.finish();
   return p;
 }
 

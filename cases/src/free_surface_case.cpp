@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "body_grid_input.hpp"
 #include "grid_input.hpp"
 #include "segment_blocks.hpp"
 #include "segwave/core/error.hpp"
@@ -61,6 +62,50 @@ std::vector<grid::SideRef> sides_from(const toml::node* node, const std::string&
   return out;
 }
 
+// The grid from a [body_grid] table: the sides' roles come with it; [grid] may still set
+// the regeneration's tolerance and max_iterations.
+void read_built_grid(const fs::path& file, const toml::table* gt, FreeSurfaceCase& c,
+                     std::vector<std::string>& problems) {
+  c.flow.generation.tolerance = gt ? (*gt)["tolerance"].value_or(1e-7) : 1e-7;
+  c.flow.generation.max_iterations = static_cast<int>(gt ? (*gt)["max_iterations"].value_or(int64_t{100}) : 100);
+  if (gt)
+    for (const auto& [k, v] : *gt)
+      if (k.str() != "tolerance" && k.str() != "max_iterations")
+        problems.push_back(where(file, &v) + ": grid." + std::string(k.str()) +
+                           ": not with [body_grid] (the builder gives the grid and its sides; [grid] "
+                           "takes tolerance and max_iterations only)");
+  grid::BodyGridParameters p;
+  bool read = false;
+  try {
+    TomlDocument doc = TomlDocument::parse_file(file);
+    TomlTable root = doc.root();
+    for (const std::string& key : root.keys())
+      if (key != "body_grid") root.allow(key);
+    if (const auto bt = root.table("body_grid", true)) p = read_body_grid_parameters(*bt, file.parent_path());
+    doc.finish();
+    read = true;
+  } catch (const InputError& e) {
+    for (const auto& m : e.problems()) problems.push_back(m);
+  }
+  if (read) {
+    try {
+      auto bg = std::make_shared<grid::BodyGrid>(grid::build_body_grid(p));
+      c.spec = bg->grid.spec;
+      c.spec.source = file.string() + " [body_grid]";
+      c.flow.surface = bg->roles.free_surface;
+      c.flow.body.sides = bg->roles.body;
+      c.flow.body.cut = bg->roles.wake;
+      c.flow.body.sharp_trailing_edge = !bg->roles.wake.empty();
+      c.chord = p.chord;
+      c.body_grid = std::move(bg);
+    } catch (const InputError& e) {
+      for (const auto& m : e.problems()) problems.push_back(file.string() + ": [body_grid]: " + m);
+    } catch (const Error& e) {
+      problems.push_back(file.string() + ": [body_grid]: " + e.what());
+    }
+  }
+}
+
 }  // namespace
 
 bool is_free_surface_case(const fs::path& file) {
@@ -86,9 +131,12 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
   c.file = file;
   const toml::table* fsurf = t["free_surface"].as_table();
   const toml::table* gt = t["grid"].as_table();
-  if (!gt) problems.push_back(file.string() + ": missing [grid] table (input, surface, body)");
+  const bool built = t.contains("body_grid");
+  if (!gt && !built) problems.push_back(file.string() + ": missing [grid] table (input, surface, body) or [body_grid]");
   if (!fsurf) problems.push_back(file.string() + ": missing [free_surface] table");
-  if (gt) {
+  if (built) {
+    read_built_grid(file, gt, c, problems);
+  } else if (gt) {
     const auto input = (*gt)["input"].value<std::string>();
     if (!input) {
       problems.push_back(where(file, gt) + ": [grid] needs input = \"<deck or grid .toml>\"");
@@ -188,6 +236,13 @@ FreeSurfaceCase read_free_surface_case(const fs::path& file) {
 
 namespace {
 
+std::unique_ptr<coupling::MovingGrid> moving_grid(const FreeSurfaceCase& c) {
+  if (c.body_grid)
+    return std::make_unique<coupling::MovingGrid>(c.body_grid->grid, c.body_grid->outer, c.body_grid->outer_point,
+                                                  c.flow.surface, c.flow.generation);
+  return std::make_unique<coupling::MovingGrid>(c.spec, c.flow.surface, c.flow.generation);
+}
+
 // `segwave run` on a free-surface case, in the shape of deal.II's step programs: setup
 // (solver, initial or resumed state, time step, output files), the steps with their
 // history and force lines, the outputs, and the summary.
@@ -199,7 +254,7 @@ class FreeSurfaceRun {
         resume_(std::move(resume)),
         out_(out),
         err_(err),
-        solver_(c.spec, c.flow),  // throws on bad topology before any output
+        solver_(moving_grid(c), c.flow),  // throws on bad topology before any output
         rk_(solver_, c.parameters),
         // Coefficients on U0 (the ramp starts from rest) and the chord: F / (rho U0^2 c / 2).
         q_ref_(0.5 * std::max(c.speed * c.speed, 1e-300) * c.chord) {}
@@ -242,6 +297,11 @@ class FreeSurfaceRun {
 
     fs::create_directories(dir_);
     const bool append = !resume_.empty();
+    if (c_.body_grid && !append) {  // the built grid's deck, for `segwave grid` and other tools
+      std::ofstream deck(dir_ / "grid.inp");
+      deck << grid::body_grid_deck(*c_.body_grid);
+      SEGWAVE_REQUIRE(deck.good(), "error writing " << (dir_ / "grid.inp").string());
+    }
     const auto mode = append ? std::ios::app : std::ios::trunc;
     surface_.open(dir_ / "free_surface.csv", mode);
     history_.open(dir_ / "history.csv", mode);
@@ -326,6 +386,15 @@ class FreeSurfaceRun {
     j["dt"] = dt_;
     j["stations"] = s.x.size();
     j["grid_points"] = solver_.grid().linking().n_points();
+    if (c_.body_grid) {
+      const grid::BodyGrid& bg = *c_.body_grid;
+      j["body_grid"] = {{"level", bg.parameters.level},
+                        {"body_points", bg.layout.body_points},
+                        {"surface_stations", bg.layout.surface_stations},
+                        {"layer_rows", bg.layout.layer_rows},
+                        {"min_scaled_jacobian", bg.quality.grid.overall.min_scaled_jacobian},
+                        {"min_scaled_jacobian_at_body", bg.quality.body_cells.min_scaled_jacobian}};
+    }
     j["unknowns"] = solver_.n_unknowns();
     j["wake_points"] = solver_.n_wake_points();
     j["runtime_seconds"] = runtime;

@@ -4,10 +4,12 @@
 /// docs/free_surface.md and in every case file.
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <string>
 
 #include "segwave/coupling/flow_surface.hpp"
 #include "segwave/coupling/free_surface.hpp"
+#include "segwave/grid/body_grid.hpp"
 #include "segwave/grid/spec.hpp"
 
 namespace segwave::app {
@@ -15,6 +17,10 @@ namespace segwave::app {
 struct FreeSurfaceCase {
   std::filesystem::path file;
   grid::GridSpec spec;
+  /// The grid built from a [body_grid] table (null for a deck or TOML grid case): spec is
+  /// its spec, flow's sides are its roles, and the run starts from its coordinates and
+  /// keeps its control (the held near-body layers).
+  std::shared_ptr<const grid::BodyGrid> body_grid;
   coupling::FlowSurfaceOptions flow;
   coupling::FreeSurfaceParameters parameters;
   double speed = 0.0;  ///< U0 (m/s)
@@ -43,7 +49,8 @@ struct FreeSurfaceCase {
 };
 
 /// Reads a free-surface case; the grid input (deck or TOML grid case) is relative to the
-/// case file. Throws InputError listing every problem with file and line.
+/// case file, or the grid is built from a [body_grid] table (body_grid_input.hpp). Throws
+/// InputError listing every problem with file and line.
 FreeSurfaceCase read_free_surface_case(const std::filesystem::path& file);
 
 /// True if the TOML file has a [free_surface] table.

@@ -430,7 +430,8 @@ class SteadyRun {
       centre_ = {mid.real(), mid.imag()};
     }
     if (c_.vortex_centre_given) centre_ = c_.vortex_centre;
-    const grid::OGrid o = grid::make_o_grid(body, centre_, c_.far_radius * chord_, c_.radial_points, true, c_.generated_ratio);
+    const grid::OGrid o = grid::make_o_grid(body, centre_, c_.far_radius * chord_, c_.radial_points,
+                                              grid::OGridAnnulus::Generated, c_.generated_ratio);
     og_ = o.grid;
     generated_rings_ = o.generated_rings;
     out_ << "O-grid: " << og_.linking.n_points() << " points (" << c_.points << " x " << c_.radial_points << "), "

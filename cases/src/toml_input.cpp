@@ -589,6 +589,12 @@ int TomlTable::line() const { return static_cast<int>(table_->source().begin.lin
 
 bool TomlTable::has(std::string_view key) const { return table_->get(key) != nullptr; }
 
+std::vector<std::string> TomlTable::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : *table_) out.emplace_back(k.str());
+  return out;
+}
+
 const toml::node* TomlTable::get(std::string_view key) {
   auto& asked = state_->record(table_, path_).asked;
   if (std::find(asked.begin(), asked.end(), key) == asked.end()) asked.emplace_back(key);

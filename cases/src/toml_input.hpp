@@ -112,6 +112,11 @@ class TomlTable {
 
   /// Whether the key is present (does not count as reading it).
   bool has(std::string_view key) const;
+  /// The keys of this table, sorted (does not count as reading them).
+  std::vector<std::string> keys() const;
+  /// Marks a key as read by another reader of the same file (a table some other part of
+  /// the program reads): finish() does not report it.
+  void allow(std::string_view key) { get(key); }
 
   // Optional keys: an absent key leaves `value` unchanged (its default) and returns false;
   // a present key is checked and returns true if it was stored. Every read key is allowed.

@@ -26,6 +26,16 @@ std::vector<double> lumped_lengths(const grid::Coordinates& xy, const std::vecto
 
 FlowSurfaceSolver::FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions options) : options_(std::move(options)) {
   grid_ = std::make_unique<MovingGrid>(std::move(spec), options_.surface, options_.generation);
+  set_up_problem();
+}
+
+FlowSurfaceSolver::FlowSurfaceSolver(std::unique_ptr<MovingGrid> grid, FlowSurfaceOptions options)
+    : options_(std::move(options)), grid_(std::move(grid)) {
+  SEGWAVE_ASSERT(grid_ != nullptr);
+  set_up_problem();
+}
+
+void FlowSurfaceSolver::set_up_problem() {
   const grid::Linking& L = grid_->linking();
   flow::BoundaryConditions bc(L.n_segments());
   for (const grid::SideRef& s : options_.body.sides)

@@ -14,6 +14,53 @@ MovingGrid::MovingGrid(grid::GridSpec spec, const std::vector<grid::SideRef>& su
       linking_(grid::Linking::build(spec_)),
       generator_(linking_),
       options_(options) {
+  xy_ = grid::initial_coordinates(spec_, linking_);
+  for (const grid::SegmentSpec& seg : spec_.segments)
+    for (const grid::SideSpec& sd : seg.sides) controlled_ = controlled_ || sd.kseg != 0;
+  control_ = grid::control_functions(spec_, linking_, xy_);
+  start(surface);
+}
+
+struct MovingGrid::Outer {
+  Outer(grid::GeneratedGrid g, std::vector<int> map)
+      : spec(std::move(g.spec)), linking(std::move(g.linking)), generator(linking), xy(std::move(g.xy)),
+        point(std::move(map)) {
+    for (const grid::SegmentSpec& seg : spec.segments)
+      for (const grid::SideSpec& sd : seg.sides) controlled = controlled || sd.kseg != 0;
+    control = grid::control_functions(spec, linking, xy);
+  }
+  grid::GridSpec spec;
+  grid::Linking linking;
+  grid::EllipticGenerator generator;
+  grid::Coordinates xy;
+  std::vector<int> point;     // per point of the whole grid: its point here, -1 held
+  std::vector<int> stations;  // the stations' points here
+  bool controlled = false;
+  grid::ControlSet control;
+};
+
+MovingGrid::MovingGrid(grid::GeneratedGrid grid, grid::GeneratedGrid outer, std::vector<int> outer_point,
+                       const std::vector<grid::SideRef>& surface, grid::GenerationOptions options)
+    : spec_(std::move(grid.spec)),
+      linking_(std::move(grid.linking)),
+      generator_(linking_),
+      options_(options),
+      xy_(std::move(grid.xy)),
+      control_(std::move(grid.control)),
+      outer_(std::make_unique<Outer>(std::move(outer), std::move(outer_point))) {
+  SEGWAVE_REQUIRE(outer_->point.size() == static_cast<std::size_t>(linking_.n_points()),
+                  "free-surface grid: " << outer_->point.size() << " outer-point entries for "
+                                        << linking_.n_points() << " points");
+  start(surface);
+  for (int g : ids_) {
+    SEGWAVE_REQUIRE(outer_->point[g] >= 0, "free-surface grid: a surface point is held");
+    outer_->stations.push_back(outer_->point[g]);
+  }
+}
+
+MovingGrid::~MovingGrid() = default;
+
+void MovingGrid::start(const std::vector<grid::SideRef>& surface) {
   std::vector<std::string> problems;
   for (const grid::SideRef& s : surface) {
     if (s.segment < 0 || s.segment >= spec_.n_segments()) {
@@ -26,7 +73,6 @@ MovingGrid::MovingGrid(grid::GridSpec spec, const std::vector<grid::SideRef>& su
   if (surface.empty()) problems.push_back("free surface: no sides given");
   if (!problems.empty()) throw InputError(spec_.source, std::move(problems));
 
-  xy_ = grid::initial_coordinates(spec_, linking_);
   for (const grid::SideRef& s : surface)
     for (int g : linking_.side_points(s))
       if (std::find(ids_.begin(), ids_.end(), g) == ids_.end()) ids_.push_back(g);
@@ -42,12 +88,11 @@ MovingGrid::MovingGrid(grid::GridSpec spec, const std::vector<grid::SideRef>& su
         << " (the free surface must be single-valued in x)";
       throw InputError(spec_.source, {m.str()});
     }
-  for (const grid::SegmentSpec& seg : spec_.segments)
-    for (const grid::SideSpec& sd : seg.sides) controlled_ = controlled_ || sd.kseg != 0;
-  control_ = grid::control_functions(spec_, linking_, xy_);
-  const auto r = generator_.generate(control_, xy_, options_);
-  SEGWAVE_REQUIRE(r.converged, "free-surface grid: the initial grid did not converge in " << r.iterations
-                                                                                        << " iterations");
+  if (!outer_) {  // a built grid with held points comes generated
+    const auto r = generator_.generate(control_, xy_, options_);
+    SEGWAVE_REQUIRE(r.converged, "free-surface grid: the initial grid did not converge in " << r.iterations
+                                                                                          << " iterations");
+  }
   const grid::GridQuality q = grid::grid_quality(spec_, linking_, xy_);
   SEGWAVE_REQUIRE(!q.folded(), "free-surface grid: the initial grid folds at " << q.overall.worst_cell);
   orientation_ = q.orientation;
@@ -58,9 +103,21 @@ grid::GenerationResult MovingGrid::regenerate(const std::vector<double>& eta) {
                   "free surface: " << eta.size() << " elevations for " << ids_.size() << " stations");
   grid::Coordinates trial = xy_;
   for (std::size_t k = 0; k < ids_.size(); ++k) trial.y[ids_[k]] = eta[k];
-  // The control follows the surface only if it is defined from moving sides.
-  if (controlled_) control_ = grid::control_functions(spec_, linking_, trial);
-  const grid::GenerationResult r = generator_.generate(control_, trial, options_);
+  grid::Coordinates outer_trial;
+  grid::GenerationResult r;
+  if (outer_) {  // held points: generate the outer part, then place it in the whole grid
+    Outer& o = *outer_;
+    outer_trial = o.xy;
+    for (std::size_t k = 0; k < ids_.size(); ++k) outer_trial.y[o.stations[k]] = eta[k];
+    if (o.controlled) o.control = grid::control_functions(o.spec, o.linking, outer_trial);
+    r = o.generator.generate(o.control, outer_trial, options_);
+    for (std::size_t g = 0; g < o.point.size(); ++g)
+      if (o.point[g] >= 0) trial.x[g] = outer_trial.x[o.point[g]], trial.y[g] = outer_trial.y[o.point[g]];
+  } else {
+    // The control follows the surface only if it is defined from moving sides.
+    if (controlled_) control_ = grid::control_functions(spec_, linking_, trial);
+    r = generator_.generate(control_, trial, options_);
+  }
   if (!r.converged)
     throw NumericalError("free-surface grid: regeneration did not converge in " + std::to_string(r.iterations) +
                          " iterations (last change " + std::to_string(r.history.back().max_change) + ")");
@@ -70,6 +127,7 @@ grid::GenerationResult MovingGrid::regenerate(const std::vector<double>& eta) {
                          q.overall.worst_cell);
   }
   xy_ = std::move(trial);
+  if (outer_) outer_->xy = std::move(outer_trial);
   return r;
 }
 

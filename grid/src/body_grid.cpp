@@ -542,17 +542,22 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
   // The whole grid: the layers, then the elliptic part.
   G.xy.x.assign(static_cast<std::size_t>(Lk.n_points()), 0.0);
   G.xy.y.assign(G.xy.x.size(), 0.0);
+  out.outer_point.assign(static_cast<std::size_t>(Lk.n_points()), -1);
   for (int g = 0; g < Lk.n_points(); ++g) {
     const LocalPoint p = Lk.copies(g).front();
     Point v;
-    if (p.segment < kRing && p.j <= nh) {
+    if (p.segment < kRing && p.j < nh) {
       v = rows[p.j][(start[p.segment] + p.i) % N];
     } else {
       const int ga = aux.global(p.segment, p.i, p.segment < kRing ? p.j - nh : p.j);
       v = {axy.x[ga], axy.y[ga]};
+      out.outer_point[g] = ga;
     }
     G.xy.x[g] = v.x, G.xy.y[g] = v.y;
   }
+  out.outer.spec = lv.aux;
+  out.outer.control = control_functions(lv.aux, aux, axy);
+  out.outer.generation = G.generation;
   G.control = control_functions(G.spec, Lk, G.xy);
   std::vector<int> held;
   for (int p = 0; p < kRing; ++p)
@@ -601,6 +606,8 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
   lay.end_spacing = d.end_spacing / S;
   lay.middle_spacing = s_u / S;
   for (int p = 0; p < kRing; ++p) lay.ring_intervals.push_back(d.ring[p] << prm.level);
+  out.outer.linking = std::move(aux);
+  out.outer.xy = std::move(axy);
   return out;
 }
 

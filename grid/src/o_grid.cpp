@@ -38,7 +38,7 @@ GridSpec o_grid_spec(const std::vector<Point>& body, const std::vector<Point>& f
 
 }  // namespace
 
-OGrid make_o_grid(const std::vector<Point>& body, Point centre, double radius, int n_radial, bool generate,
+OGrid make_o_grid(const std::vector<Point>& body, Point centre, double radius, int n_radial, OGridAnnulus annulus,
                   double generated_ratio) {
   const int n = static_cast<int>(body.size());
   std::vector<std::string> problems;
@@ -120,7 +120,7 @@ OGrid make_o_grid(const std::vector<Point>& body, Point centre, double radius, i
   std::vector<char> known(static_cast<std::size_t>(inner.n_points()), 0);
   for (int g = 0; g < inner.n_points(); ++g) known[g] = inner.kind(g) == PointKind::Fixed;
   barycentric_fill(inner, known, ixy);
-  if (generate) {
+  if (annulus == OGridAnnulus::Generated) {
     EllipticGenerator gen(inner);
     GenerationOptions go;
     go.tolerance = 1e-10 * r_in;

@@ -59,6 +59,9 @@ struct FlowSurfaceOptions {
 class FlowSurfaceSolver : public SurfaceSolver {
  public:
   FlowSurfaceSolver(grid::GridSpec spec, FlowSurfaceOptions options);
+  /// On a moving grid made by the caller (e.g. from a built grid, MovingGrid's second
+  /// constructor) with options.surface as its surface.
+  FlowSurfaceSolver(std::unique_ptr<MovingGrid> grid, FlowSurfaceOptions options);
   /// Moves the surface to state.eta, regenerates, solves and returns W; the wake from
   /// state.wake_jump (at stage.step_start) carried by stage.travel, U = stage.speed.
   SurfaceFlow solve(const FreeSurfaceState& state, const Stage& stage) override;
@@ -82,6 +85,7 @@ class FlowSurfaceSolver : public SurfaceSolver {
   const Timing& timing() const { return timing_; }
 
  private:
+  void set_up_problem();  // the boundary conditions and the lifting problem on grid_
   FlowSurfaceOptions options_;
   std::unique_ptr<MovingGrid> grid_;
   std::unique_ptr<flow::LiftingProblem> lifting_;

@@ -4,11 +4,13 @@
 /// regenerated with the elliptic generator, warm-started from the previous grid, its
 /// pattern, symbolic analysis and last factorisation kept across calls (every stage of
 /// every time step).
+#include <memory>
 #include <utility>
 #include <vector>
 
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/elliptic.hpp"
+#include "segwave/grid/generated_grid.hpp"
 #include "segwave/grid/linking.hpp"
 #include "segwave/grid/spec.hpp"
 
@@ -20,6 +22,14 @@ class MovingGrid {
   /// have strictly increasing x; throws InputError naming the side otherwise. The grid is
   /// generated once here (from the spec's initialisation) with `options`.
   MovingGrid(grid::GridSpec spec, const std::vector<grid::SideRef>& surface, grid::GenerationOptions options);
+  /// A grid with held points built elsewhere (grid/body_grid.hpp: BodyGrid::outer and
+  /// outer_point): `grid` is the whole grid, `outer` the part that regenerates, with its own
+  /// spec whose surface sides are `surface` too; outer_point maps every point of grid to its
+  /// point in outer, or -1 for a held point, which never moves. The control of outer follows
+  /// its spacing-control sides as for a spec. The grid is taken as generated.
+  MovingGrid(grid::GeneratedGrid grid, grid::GeneratedGrid outer, std::vector<int> outer_point,
+             const std::vector<grid::SideRef>& surface, grid::GenerationOptions options);
+  ~MovingGrid();
   MovingGrid(const MovingGrid&) = delete;
   MovingGrid& operator=(const MovingGrid&) = delete;
 
@@ -39,6 +49,9 @@ class MovingGrid {
   const grid::Coordinates& coordinates() const { return xy_; }
 
  private:
+  // The checks of the surface sides, the stations, the first generation with control_ (not
+  // for a grid with held points, which comes generated) and its quality.
+  void start(const std::vector<grid::SideRef>& surface);
   grid::GridSpec spec_;
   grid::Linking linking_;
   grid::EllipticGenerator generator_;
@@ -49,6 +62,8 @@ class MovingGrid {
   int orientation_ = 1;        ///< of the first grid; a regenerated grid must keep it
   bool controlled_ = false;    ///< some side has KSEG != 0: recompute the control per call
   grid::ControlSet control_;   ///< the control functions when they do not depend on the surface
+  struct Outer;                 ///< the regenerated part of a grid with held points
+  std::unique_ptr<Outer> outer_;
 };
 
 }  // namespace segwave::coupling

@@ -100,6 +100,13 @@ struct BodyGridQuality {
 struct BodyGrid {
   BodyGridParameters parameters;
   GeneratedGrid grid;
+  /// The part outside the held layers: the ring from the layers' top row (its fixed South
+  /// side here) outwards and every block, with its own spec (same segment numbers and sides),
+  /// linking, coordinates and control. A regeneration with a moved free surface generates
+  /// this part only, so the layers stay as built (coupling::MovingGrid).
+  GeneratedGrid outer;
+  /// Per point of grid: its point in outer, or -1 for a held layer point below the top row.
+  std::vector<int> outer_point;
   BodyGridRoles roles;
   BodyGridLayout layout;
   BodyGridQuality quality;

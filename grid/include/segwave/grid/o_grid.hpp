@@ -25,14 +25,20 @@ struct OGrid {
   int generated_rings = 0;  ///< j = 0 .. generated_rings - 1 came from the layers and the elliptic generator
 };
 
+/// How the annulus between the held layers and the circle r_in is made.
+enum class OGridAnnulus {
+  Generated,        ///< the barycentric fill, then the elliptic generator (Laplace)
+  BarycentricFill,  ///< the barycentric fill only (a starting grid, e.g. for tests of the control)
+};
+
 /// body: the n >= 8 distinct points of the closed body loop from its trailing edge (either
 /// sense); far field: circle of `radius` about `centre`, point k at the angle of point 0 plus
 /// 2 pi k / n in the body's sense; n_radial >= 5 points from the body to the far field.
-/// generate = false gives the marched layers and the barycentric fill of the annulus without
-/// the elliptic generator. Throws InputError if the far field or the circle r_in does not
+/// annulus: OGridAnnulus. Throws InputError if the far field or the circle r_in does not
 /// clear the body (naming the radius needed), NumericalError if the generator does not
 /// converge.
-OGrid make_o_grid(const std::vector<Point>& body, Point centre, double radius, int n_radial, bool generate = true,
+OGrid make_o_grid(const std::vector<Point>& body, Point centre, double radius, int n_radial,
+                  OGridAnnulus annulus = OGridAnnulus::Generated,
                   double generated_ratio = 2.5);
 
 }  // namespace segwave::grid

@@ -65,7 +65,7 @@ class RectangleSplit : public ::testing::TestWithParam<SplitCase> {};
 TEST_P(RectangleSplit, GivesTheUniformGridInEveryOrientation) {
   const auto P = test::partition(17, 11, sheared, GetParam().boxes, 2);
   const Linking L = Linking::build(P.spec);
-  for (SolverKind solver : {SolverKind::Fast, SolverKind::Sor}) {
+  for (SolverKind solver : {SolverKind::PicardLu, SolverKind::Sor}) {
     Coordinates xy = initial_coordinates(P.spec, L);
     perturb_free_points(L, xy, 0.02);
     EllipticGenerator gen(L);
@@ -212,7 +212,7 @@ double eta_line_deviation(bool control) {
 }  // namespace
 
 TEST(Elliptic, ControlKeepsTheBoundarySpacingOnInteriorLines) {
-  // Seed Figures 1/2: with control, every interior eta line keeps the East/West
+  // The INMESH report's Figures 1/2: with control, every interior eta line keeps the East/West
   // distribution; without control (Laplace) the lines drift towards uniform spacing.
   EXPECT_LT(eta_line_deviation(true), 1e-10);
   EXPECT_GT(eta_line_deviation(false), 0.05);

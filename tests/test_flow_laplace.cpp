@@ -10,7 +10,7 @@
 #include "grid_fixtures.hpp"
 #include "segwave/flow/derived.hpp"
 #include "segwave/flow/laplace.hpp"
-#include "segwave/flow/ogrid.hpp"
+#include "segwave/grid/o_grid.hpp"
 #include "segwave/flow/steady.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/elliptic.hpp"
@@ -35,7 +35,7 @@ struct Errors {
 
 // Solves the manufactured problem with Dirichlet data on the sides marked so and the
 // exact flux on the others; max errors of phi and of the point gradient.
-Errors mms_errors(const grid::Linking& L, const grid::Coordinates& xy, const flow::SideConditions& sides,
+Errors mms_errors(const grid::Linking& L, const grid::Coordinates& xy, const flow::BoundaryConditions& sides,
                   bool skip_irregular_gradient = false) {
   flow::LaplaceSolver solver(L, sides);
   solver.assemble(xy);
@@ -45,7 +45,7 @@ Errors mms_errors(const grid::Linking& L, const grid::Coordinates& xy, const flo
   d.dirichlet.resize(static_cast<std::size_t>(L.n_points()));
   for (int g = 0; g < L.n_points(); ++g) d.dirichlet[g] = mms_phi(xy.x[g], xy.y[g]);
   const auto phi = solver.solve(d);
-  const auto grad = flow::point_gradient(solver, xy, phi, {});
+  const auto grad = flow::point_gradient(solver, xy, {phi, {}});
   Errors e;
   e.unknowns = solver.n_unknowns();
   for (int g = 0; g < L.n_points(); ++g) {
@@ -81,8 +81,9 @@ Errors annulus_mms(int n) {
         const int g = L.global(s, i, j);
         xy.x[g] = p.x, xy.y[g] = p.y;
       }
-  auto sides = flow::all_neumann(L);
-  for (int s : {0, 2}) sides[s].fill(flow::BcType::Dirichlet);
+  flow::BoundaryConditions sides(L.n_segments());
+  for (int s : {0, 2})
+    for (Side side : grid::all_sides) sides[{s, side}].kind = flow::SideCondition::Kind::Potential;
   return mms_errors(L, xy, sides);
 }
 
@@ -94,8 +95,8 @@ Errors polygon_mms(int N, int n) {
   grid::GenerationOptions go;
   go.tolerance = 1e-12;
   EXPECT_TRUE(gen.generate(grid::laplace_control(L), xy, go).converged);
-  auto sides = flow::all_neumann(L);
-  for (auto& s : sides) s[grid::side_index(Side::North)] = flow::BcType::Dirichlet;  // East stays Neumann
+  flow::BoundaryConditions sides(L.n_segments());
+  for (int s = 0; s < L.n_segments(); ++s) sides[{s, Side::North}].kind = flow::SideCondition::Kind::Potential;  // East stays Neumann
   return mms_errors(L, xy, sides, true);
 }
 
@@ -145,11 +146,11 @@ struct CylinderErrors {
 CylinderErrors cylinder(int n, double gamma) {
   std::vector<Point> body;
   for (int k = 0; k < n; ++k) body.push_back({std::cos(2 * pi * k / n), std::sin(2 * pi * k / n)});
-  const flow::OGrid og = flow::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1);
+  const grid::GeneratedGrid og = grid::make_o_grid(body, {0, 0}, 4.0, n / 4 + 1).grid;
   const grid::Linking& L = og.linking;
-  auto sides = flow::all_neumann(L);
-  sides[0][grid::side_index(Side::North)] = flow::BcType::Dirichlet;
-  flow::LaplaceSolver solver(L, sides, {flow::WakeCut{0, Side::East}});
+  flow::BoundaryConditions sides(L.n_segments());
+  sides[{0, Side::North}].kind = flow::SideCondition::Kind::Potential;
+  flow::LaplaceSolver solver(L, sides, {grid::SideRef{0, Side::East}});
   solver.assemble(og.xy);
   auto theta = [](double x, double y) {
     double t = std::atan2(y, x);
@@ -158,7 +159,7 @@ CylinderErrors cylinder(int n, double gamma) {
   };
   auto exact = [&](double x, double y, double th) { return x / (x * x + y * y) + gamma * th / (2 * pi); };
   flow::LaplaceData d;
-  d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side == Side::South ? -e.nx : 0.0; };
+  d.flux = [](const flow::BoundaryEdge& e, double, double) { return e.side.side == Side::South ? -e.nx : 0.0; };
   d.dirichlet.assign(static_cast<std::size_t>(L.n_points()), 0.0);
   const auto cut = solver.cut_points(0);
   for (int g : L.side_points(0, Side::North, 0)) {
@@ -168,7 +169,9 @@ CylinderErrors cylinder(int n, double gamma) {
   }
   d.jumps = {std::vector<double>(cut.size(), gamma)};
   const auto phi = solver.solve(d);
-  const auto b = flow::body_surface(solver, og.xy, phi, d.jumps, 0, Side::South, 1.0, false);
+  const auto b =
+      flow::body_surface(solver, og.xy, {phi, d.jumps}, flow::body_loop(og.linking, {{0, Side::South}}), 1.0,
+                         flow::LoopEnds::Smooth);
   CylinderErrors e;
   for (std::size_t k = 0; k < b.points.size(); ++k) {
     const double th = k + 1 == b.points.size() ? 2 * pi : theta(b.x[k], b.y[k]);
@@ -218,8 +221,8 @@ TEST(FlowLaplace, CartesianCellsGiveTheNinePointStencil) {
   spec.segments.push_back(seg);
   const grid::Linking L = grid::Linking::build(spec);
   grid::Coordinates xy = grid::initial_coordinates(spec, L);
-  flow::SideConditions sides = flow::all_neumann(L);
-  sides[0].fill(flow::BcType::Dirichlet);
+  flow::BoundaryConditions sides(L.n_segments());
+  for (Side side : grid::all_sides) sides[{0, side}].kind = flow::SideCondition::Kind::Potential;
   flow::LaplaceSolver solver(L, sides);
   solver.assemble(xy);
   ASSERT_EQ(solver.n_unknowns(), 1);

@@ -16,7 +16,7 @@
 #include "commands.hpp"
 #include "grid_fixtures.hpp"
 #include "segwave/grid/deck.hpp"
-#include "segwave/flow/ogrid.hpp"
+#include "segwave/grid/section.hpp"
 #include "segwave/grid/curve.hpp"
 
 namespace {
@@ -34,7 +34,7 @@ struct PanelSolution {
 };
 
 PanelSolution hess_smith(const std::string& digits, double alpha_deg, int n) {
-  const grid::Curve c = grid::make_naca(digits, true, {1.0, alpha_deg, {0.0, 0.0}});
+  const grid::Curve c = grid::make_naca(digits, grid::TrailingEdge::Sharp, {1.0, alpha_deg, {0.0, 0.0}});
   std::vector<grid::Point> p;
   for (int k = 0; k <= n; ++k) p.push_back(c.point_at_parameter(static_cast<double>(k) / n));  // closed: p[n] = p[0]
   std::vector<double> mx(n), my(n), tx(n), ty(n), len(n);
@@ -335,7 +335,7 @@ TEST(FlowRun, LiftingBodyOverTwoSegmentsFromADeck) {
     std::ofstream(dir / (stem + ".inp")) << grid::format_deck(spec);
     std::ostringstream cs;
     cs << "[grid]\nfile = \"" << stem << ".inp\"\n[body]\nsegment = 1\nside = \"south\"\nchord = "
-       << flow::conformal_chord(sec) << "\n";
+       << grid::conformal_chord(sec) << "\n";
     if (ns == 2) cs << "continue = [[2, \"south\"]]\n";
     for (int s = 1; s <= ns; ++s)
       cs << "[[boundary]]\nsegment = " << s << "\nside = \"south\"\ncondition = \"body\"\n[[boundary]]\nsegment = " << s

@@ -31,7 +31,7 @@ TankRun tank(int ni, int nj, int periods, int steps_per_period) {
   const int a = ni / 2;
   auto spec = test::partition(ni, nj, f, {{0, a + 1, 0, nj - 1, 0}, {a, ni - 1, 0, nj - 1, 0}}).spec;
   FlowSurfaceOptions o;
-  o.surface = {{1, grid::Side::North}, {2, grid::Side::North}};
+  o.surface = {{0, grid::Side::North}, {1, grid::Side::North}};
   o.generation.tolerance = 1e-11;
   FlowSurfaceSolver solver(spec, o);
   const double k = 2 * std::numbers::pi / L, omega = std::sqrt(g * k * std::tanh(k * D));
@@ -46,7 +46,7 @@ TankRun tank(int ni, int nj, int periods, int steps_per_period) {
   p.gravity = g;
   FreeSurfaceIntegrator rk(solver, p);
   const double dt = T / steps_per_period;
-  const double e0 = wave_energy(s, solver.solve(s, 0).w, g);
+  const double e0 = wave_energy(s, solver.solve(s, state_stage(s, 0.0)).w, g);
   std::vector<double> crossings;
   double prev = s.eta[0];
   for (int n = 0; n < periods * steps_per_period + steps_per_period / 4; ++n) {
@@ -57,7 +57,7 @@ TankRun tank(int ni, int nj, int periods, int steps_per_period) {
   TankRun r;
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   r.period_error = period / T - 1.0;
-  r.energy_drift = wave_energy(s, solver.solve(s, 0).w, g) / e0 - 1.0;
+  r.energy_drift = wave_energy(s, solver.solve(s, state_stage(s, 0.0)).w, g) / e0 - 1.0;
   r.stages = solver.timing().stages;
   return r;
 }

@@ -1,10 +1,11 @@
-// segwave run: steady potential flow past a body on an O-grid (docs/flow.md).
+// segwave run: steady potential flow past a body on an O-grid or any segmented grid (docs/flow.md).
 #include "run_command.hpp"
 
 #include "free_surface_case.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <array>
 #include <complex>
 #include <filesystem>
 #include <fstream>
@@ -17,13 +18,15 @@
 #include <toml++/toml.h>
 
 #include "grid_input.hpp"
-#include "segwave/flow/ogrid.hpp"
+#include "segment_blocks.hpp"
 #include "segwave/flow/steady.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/curve.hpp"
 #include "segwave/grid/elliptic.hpp"
+#include "segwave/grid/o_grid.hpp"
+#include "segwave/grid/section.hpp"
 #include "segwave/core/error.hpp"
-#include "segwave/postprocess/vtk_fields.hpp"
+#include "segwave/postprocess/vtk.hpp"
 
 namespace segwave::app {
 namespace {
@@ -40,10 +43,10 @@ struct RunOptions {
   std::string resume;  ///< free-surface cases: checkpoint to continue from
 };
 
+// A [[boundary]] table: the condition of one fixed side.
 struct BoundaryEntry {
-  int segment = 1;  // 1-based
-  Side side = Side::South;
-  flow::SideBc bc;
+  grid::SideRef side{0, Side::South};
+  flow::SideCondition bc;
   int line = 0;
 };
 
@@ -63,16 +66,14 @@ struct FlowCase {
   // General mode: a segmented grid from a grid input (TOML case or INMESH deck).
   std::string grid_file;  // resolved against the case file's folder
   bool has_body = true;
-  int body_segment = 1;  // 1-based
-  Side body_side = Side::South;
+  grid::SideRef body{0, Side::South};
   Point vortex_centre{0.0, 0.0};
   bool vortex_centre_given = false;
   std::vector<BoundaryEntry> boundaries;
-  std::vector<std::pair<int, Side>> body_more;  // further body sides (1-based segments)
-  std::vector<std::pair<int, Side>> cut_more;   // cut continuations
+  std::vector<grid::SideRef> body_more;  // further body sides
+  std::vector<grid::SideRef> cut_more;   // cut continuations
   bool has_cut = false;
-  int cut_segment = 1;  // 1-based
-  Side cut_side = Side::East;
+  grid::SideRef cut{0, Side::East};
   bool kutta = true;
   double circulation = 0.0;
 };
@@ -122,9 +123,9 @@ std::optional<Side> side_named(std::string s) {
   return std::nullopt;
 }
 
-// [[segment, "side"], ...]
-std::vector<std::pair<int, Side>> side_list(const toml::node* n, const std::string& where, Reader& r) {
-  std::vector<std::pair<int, Side>> out;
+// [[segment, "side"], ...], segments numbered from 1 in the file.
+std::vector<grid::SideRef> side_list(const toml::node* n, const std::string& where, Reader& r) {
+  std::vector<grid::SideRef> out;
   const toml::array* a = n ? n->as_array() : nullptr;
   if (!a) {
     if (n) r.add(n, where + ": expected a list of [segment, \"side\"] pairs");
@@ -139,7 +140,7 @@ std::vector<std::pair<int, Side>> side_list(const toml::node* n, const std::stri
       r.add(&e, where + ": expected [segment, \"side\"]");
       continue;
     }
-    out.emplace_back(static_cast<int>(*(*pair)[0].value<int64_t>()), *side);
+    out.push_back({static_cast<int>(*(*pair)[0].value<int64_t>()) - 1, *side});
   }
   return out;
 }
@@ -181,11 +182,13 @@ FlowCase read_case(const fs::path& file) {
       r.unknown_keys(*t, {"segment", "side", "chord", "sharp_trailing_edge", "continue"}, "[body] (general grid)");
       c.body_more = side_list(t->get("continue"), "body.continue", r);
       std::string side_s = "south";
-      r.get(*t, "segment", c.body_segment, "body");
+      int segment = 1;
+      r.get(*t, "segment", segment, "body");
+      c.body.segment = segment - 1;
       r.get(*t, "side", side_s, "body");
       r.get(*t, "chord", c.chord, "body");
       r.get(*t, "sharp_trailing_edge", c.sharp, "body");
-      if (auto side = side_named(side_s)) c.body_side = *side;
+      if (auto side = side_named(side_s)) c.body.side = *side;
       else r.add(t->get("side"), "body.side: '" + side_s + "' (east, north, west or south)");
     } else {
       r.unknown_keys(*t, {"section", "digits", "sharp_trailing_edge", "chord", "alpha_deg", "eps", "delta", "tau_deg",
@@ -225,31 +228,33 @@ FlowCase read_case(const fs::path& file) {
       BoundaryEntry e;
       e.line = static_cast<int>(t->source().begin.line);
       std::string side_s, cond;
-      r.get(*t, "segment", e.segment, "boundary");
+      int segment = 1;
+      r.get(*t, "segment", segment, "boundary");
+      e.side.segment = segment - 1;
       r.get(*t, "side", side_s, "boundary");
       r.get(*t, "condition", cond, "boundary");
       r.get(*t, "value", e.bc.value, "boundary");
       const auto side = side_named(side_s);
-      if (!general && e.segment != 1) r.add(t->get("segment"), "boundary.segment: the O-grid has one segment (1)");
+      if (!general && segment != 1) r.add(t->get("segment"), "boundary.segment: the O-grid has one segment (1)");
       if (!side || (!general && *side != Side::South && *side != Side::North)) {
         r.add(t->get("side"), "boundary.side: '" + side_s +
                                   (general ? "' (east, north, west or south)"
                                            : "' (the O-grid's fixed sides are south and north)"));
         continue;
       }
-      e.side = *side;
-      if (cond == "body") e.bc.kind = flow::SideBc::Kind::Body;
-      else if (cond == "wall") e.bc.kind = flow::SideBc::Kind::Wall;
-      else if (cond == "flux") e.bc.kind = flow::SideBc::Kind::Flux;
-      else if (cond == "potential") e.bc.kind = flow::SideBc::Kind::Potential;
-      else if (cond == "vortex") e.bc.kind = flow::SideBc::Kind::Vortex;
+      e.side.side = *side;
+      if (cond == "body") e.bc.kind = flow::SideCondition::Kind::Body;
+      else if (cond == "wall") e.bc.kind = flow::SideCondition::Kind::Wall;
+      else if (cond == "flux") e.bc.kind = flow::SideCondition::Kind::Flux;
+      else if (cond == "potential") e.bc.kind = flow::SideCondition::Kind::Potential;
+      else if (cond == "vortex") e.bc.kind = flow::SideCondition::Kind::Vortex;
       else {
         r.add(t->get("condition"), "boundary.condition: '" + cond + "' (use body, wall, flux, potential or vortex)");
         continue;
       }
       for (const auto& o : c.boundaries)
-        if (o.segment == e.segment && o.side == e.side)
-          r.add(t, "boundary: segment " + std::to_string(e.segment) + " side " + std::string(grid::side_name(e.side)) +
+        if (o.side == e.side)
+          r.add(t, "boundary: segment " + std::to_string(segment) + " side " + std::string(grid::side_name(e.side.side)) +
                        " is given twice (also line " + std::to_string(o.line) + ")");
       c.boundaries.push_back(e);
     }
@@ -257,7 +262,7 @@ FlowCase read_case(const fs::path& file) {
   if (!general)
     for (Side s : {Side::South, Side::North}) {
       bool given = false;
-      for (const auto& e : c.boundaries) given |= e.side == s;
+      for (const auto& e : c.boundaries) given |= e.side.side == s;
       if (!given)
         r.add(nullptr, "no [[boundary]] for segment 1 side " + std::string(grid::side_name(s)) +
                            " (every fixed side needs an explicit condition)");
@@ -267,7 +272,9 @@ FlowCase read_case(const fs::path& file) {
     c.cut_more = side_list(t->get("continue"), "wake.continue", r);
     if (!general && !c.cut_more.empty()) r.add(t->get("continue"), "wake.continue: only with a [grid] file");
     std::string side_s = "east";
-    r.get(*t, "segment", c.cut_segment, "wake");
+    int segment = 1;
+    r.get(*t, "segment", segment, "wake");
+    c.cut.segment = segment - 1;
     r.get(*t, "side", side_s, "wake");
     r.get(*t, "kutta", c.kutta, "wake");
     r.get(*t, "circulation", c.circulation, "wake");
@@ -282,10 +289,10 @@ FlowCase read_case(const fs::path& file) {
     const auto side = side_named(side_s);
     if (!side)
       r.add(t->get("side"), "wake.side: '" + side_s + "' (east, north, west or south)");
-    else if (!general && (c.cut_segment != 1 || (*side != Side::East && *side != Side::West)))
+    else if (!general && (segment != 1 || (*side != Side::East && *side != Side::West)))
       r.add(t, "wake: the cut of the O-grid is the matched connection segment 1, side east (or west)");
     else
-      c.has_cut = true, c.cut_side = *side;
+      c.has_cut = true, c.cut.side = *side;
     if (c.kutta && !c.has_body) r.add(t->get("kutta"), "wake.kutta: the Kutta condition needs a [body]");
   } else {
     c.kutta = false;
@@ -299,180 +306,236 @@ FlowCase read_case(const fs::path& file) {
 void check_against_grid(const FlowCase& c, const grid::GridSpec& spec, const std::string& source) {
   std::vector<std::string> problems;
   const int n = spec.n_segments();
-  auto label = [](int seg, Side side) { return "segment " + std::to_string(seg) + " side " + std::string(grid::side_name(side)); };
+  auto label = [](const grid::SideRef& r) {
+    return "segment " + std::to_string(r.segment + 1) + " side " + std::string(grid::side_name(r.side));
+  };
+  auto exists = [n](const grid::SideRef& r) { return r.segment >= 0 && r.segment < n; };
+  auto fixed = [&](const grid::SideRef& r) { return spec.segments[r.segment].side(r.side).fixed(); };
   for (const auto& e : c.boundaries) {
-    if (e.segment < 1 || e.segment > n) {
-      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: segment " + std::to_string(e.segment) +
-                         " (the grid has " + std::to_string(n) + ")");
+    if (!exists(e.side)) {
+      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: segment " +
+                         std::to_string(e.side.segment + 1) + " (the grid has " + std::to_string(n) + ")");
       continue;
     }
-    if (!spec.segment(e.segment).side(e.side).fixed())
-      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: " + label(e.segment, e.side) +
+    if (!fixed(e.side))
+      problems.push_back(source + ":" + std::to_string(e.line) + ": boundary: " + label(e.side) +
                          " is a matched side (conditions go on fixed sides)");
   }
-  for (int s = 1; s <= n; ++s)
+  for (int s = 0; s < n; ++s)
     for (Side side : grid::all_sides) {
-      if (!spec.segment(s).side(side).fixed()) continue;
+      const grid::SideRef ref{s, side};
+      if (!fixed(ref)) continue;
       bool given = false;
-      for (const auto& e : c.boundaries) given |= e.segment == s && e.side == side;
-      if (!given) problems.push_back(source + ": no [[boundary]] for fixed " + label(s, side));
+      for (const auto& e : c.boundaries) given |= e.side == ref;
+      if (!given) problems.push_back(source + ": no [[boundary]] for fixed " + label(ref));
     }
-  if (c.has_cut && (c.cut_segment < 1 || c.cut_segment > n || spec.segment(c.cut_segment).side(c.cut_side).fixed()))
-    problems.push_back(source + ": wake: " + label(c.cut_segment, c.cut_side) + " is not a matched side of the grid");
-  if (c.has_body && (c.body_segment < 1 || c.body_segment > n || !spec.segment(c.body_segment).side(c.body_side).fixed()))
-    problems.push_back(source + ": body: " + label(c.body_segment, c.body_side) + " is not a fixed side of the grid");
-  for (const auto& [seg, side] : c.cut_more)
-    if (seg < 1 || seg > n || spec.segment(seg).side(side).fixed())
-      problems.push_back(source + ": wake.continue: " + label(seg, side) + " is not a matched side of the grid");
-  for (const auto& [seg, side] : c.body_more)
-    if (seg < 1 || seg > n || !spec.segment(seg).side(side).fixed())
-      problems.push_back(source + ": body.continue: " + label(seg, side) + " is not a fixed side of the grid");
+  if (c.has_cut && (!exists(c.cut) || fixed(c.cut)))
+    problems.push_back(source + ": wake: " + label(c.cut) + " is not a matched side of the grid");
+  if (c.has_body && (!exists(c.body) || !fixed(c.body)))
+    problems.push_back(source + ": body: " + label(c.body) + " is not a fixed side of the grid");
+  for (const auto& ref : c.cut_more)
+    if (!exists(ref) || fixed(ref))
+      problems.push_back(source + ": wake.continue: " + label(ref) + " is not a matched side of the grid");
+  for (const auto& ref : c.body_more)
+    if (!exists(ref) || !fixed(ref))
+      problems.push_back(source + ": body.continue: " + label(ref) + " is not a fixed side of the grid");
   if (!problems.empty()) throw InputError(source, problems);
 }
 
-int run_flow(const RunOptions& opt, std::ostream& out, std::ostream&) {
+// `segwave run` on a steady case, in the shape of deal.II's step programs: setup (the case,
+// the grid, the flow problem), solve, output (summary, body surface, fields).
+class SteadyRun {
+ public:
+  SteadyRun(const RunOptions& opt, std::ostream& out) : opt_(opt), out_(out), c_(read_case(opt.input)) {}
+
+  int run() {
+    setup();
+    solve();
+    output();
+    return 0;
+  }
+
+ private:
   using clock = std::chrono::steady_clock;
-  const FlowCase c = read_case(opt.input);
-  const auto t0 = clock::now();
-  const bool general = !c.grid_file.empty();
-  flow::OGrid og;  // the grid (an O-grid, or any segmented grid in general mode)
-  double chord = c.chord;
-  Point centre = c.vortex_centre;
-  if (general) {
-    og.spec = read_grid_input(c.grid_file);
-    check_against_grid(c, og.spec, opt.input);
-    og.linking = grid::Linking::build(og.spec);
-    og.xy = grid::initial_coordinates(og.spec, og.linking);
-    grid::EllipticGenerator gen(og.linking);
+
+  void setup() {
+    const auto t0 = clock::now();
+    chord_ = c_.chord;
+    centre_ = c_.vortex_centre;
+    if (general()) general_grid();
+    else o_grid();
+    grid_seconds_ = std::chrono::duration<double>(clock::now() - t0).count();
+    flow::SteadyCase& sc = problem_;
+    sc.U = c_.U;
+    sc.conditions = flow::BoundaryConditions(og_.linking.n_segments());
+    for (const auto& e : c_.boundaries) sc.conditions[e.side] = e.bc;
+    if (c_.has_body) {
+      sc.body.sides = {c_.body};
+      sc.body.sides.insert(sc.body.sides.end(), c_.body_more.begin(), c_.body_more.end());
+    }
+    if (c_.has_cut) {
+      sc.body.cut = {c_.cut};
+      sc.body.cut.insert(sc.body.cut.end(), c_.cut_more.begin(), c_.cut_more.end());
+    }
+    sc.body.kutta = c_.kutta && c_.has_cut;
+    sc.body.sharp_trailing_edge = general() ? c_.sharp : c_.section != "circle";
+    sc.circulation = c_.circulation;
+    sc.vortex_centre = centre_;
+    sc.chord = chord_;
+  }
+
+  bool general() const { return !c_.grid_file.empty(); }
+
+  // A segmented grid from a grid input (TOML case or INMESH deck), generated.
+  void general_grid() {
+    og_.spec = read_grid_input(c_.grid_file);
+    check_against_grid(c_, og_.spec, opt_.input);
+    og_.linking = grid::Linking::build(og_.spec);
+    og_.xy = grid::initial_coordinates(og_.spec, og_.linking);
+    grid::EllipticGenerator gen(og_.linking);
     grid::GenerationOptions go;
-    og.generation = gen.generate(grid::control_functions(og.spec, og.linking, og.xy), og.xy, go);
-    SEGWAVE_REQUIRE(og.generation.converged, c.grid_file << ": grid generation did not converge in "
-                                                          << og.generation.iterations << " iterations");
-    out << "grid " << c.grid_file << ": " << og.linking.n_segments() << " segments, " << og.linking.n_points()
-        << " points, generated in " << og.generation.iterations << " iterations\n";
-  } else {
-    // Body points from the trailing edge, counter-clockwise at zero incidence; chord, centre.
+    og_.generation = gen.generate(grid::control_functions(og_.spec, og_.linking, og_.xy), og_.xy, go);
+    SEGWAVE_REQUIRE(og_.generation.converged, c_.grid_file << ": grid generation did not converge in "
+                                                            << og_.generation.iterations << " iterations");
+    out_ << "grid " << c_.grid_file << ": " << og_.linking.n_segments() << " segments, " << og_.linking.n_points()
+         << " points, generated in " << og_.generation.iterations << " iterations\n";
+  }
+
+  // The O-grid about the case's section: body points from the trailing edge,
+  // counter-clockwise at zero incidence; its chord and centre.
+  void o_grid() {
     std::vector<Point> body;
-    const double alpha = c.alpha_deg * pi / 180.0;
-    if (c.section == "naca") {
-      const grid::Curve curve = grid::make_naca(c.digits, true, {c.chord, c.alpha_deg, {0.0, 0.0}});
-      for (int k = 0; k < c.points; ++k) body.push_back(curve.point_at_parameter(static_cast<double>(k) / c.points));
-      centre = {0.5 * c.chord * std::cos(alpha), -0.5 * c.chord * std::sin(alpha)};
-    } else if (c.section == "circle") {
-      for (int k = 0; k < c.points; ++k)
-        body.push_back({c.radius * std::cos(2 * pi * k / c.points), c.radius * std::sin(2 * pi * k / c.points)});
-      chord = 2 * c.radius;
-      centre = {0.0, 0.0};
+    const double alpha = c_.alpha_deg * pi / 180.0;
+    if (c_.section == "naca") {
+      const grid::Curve curve =
+          grid::make_naca(c_.digits, grid::TrailingEdge::Sharp, {c_.chord, c_.alpha_deg, {0.0, 0.0}});
+      for (int k = 0; k < c_.points; ++k)
+        body.push_back(curve.point_at_parameter(static_cast<double>(k) / c_.points));
+      centre_ = {0.5 * c_.chord * std::cos(alpha), -0.5 * c_.chord * std::sin(alpha)};
+    } else if (c_.section == "circle") {
+      for (int k = 0; k < c_.points; ++k)
+        body.push_back({c_.radius * std::cos(2 * pi * k / c_.points), c_.radius * std::sin(2 * pi * k / c_.points)});
+      chord_ = 2 * c_.radius;
+      centre_ = {0.0, 0.0};
     } else {
-      const grid::ConformalSection sec{{-c.eps, c.delta}, 1.0, c.section == "joukowski" ? 0.0 : c.tau_deg * pi / 180.0};
-      const double native = flow::conformal_chord(sec), scale = c.chord / native;
+      const grid::ConformalSection sec{{-c_.eps, c_.delta}, 1.0,
+                                       c_.section == "joukowski" ? 0.0 : c_.tau_deg * pi / 180.0};
+      const double native = grid::conformal_chord(sec), scale = c_.chord / native;
       const std::complex<double> rot = std::polar(scale, -alpha);
-      for (int k = 0; k < c.points; ++k) {
-        const std::complex<double> z = rot * sec.map(sec.circle_point(static_cast<double>(k) / c.points));
+      for (int k = 0; k < c_.points; ++k) {
+        const std::complex<double> z = rot * sec.map(sec.circle_point(static_cast<double>(k) / c_.points));
         body.push_back({z.real(), z.imag()});
       }
       const std::complex<double> mid = rot * 0.5 * (sec.map(sec.circle_point(0.0)) + sec.map(sec.circle_point(0.5)));
-      centre = {mid.real(), mid.imag()};
+      centre_ = {mid.real(), mid.imag()};
     }
-    if (c.vortex_centre_given) centre = c.vortex_centre;
-    og = flow::make_o_grid(body, centre, c.far_radius * chord, c.radial_points, true, c.generated_ratio);
-    out << "O-grid: " << og.linking.n_points() << " points (" << c.points << " x " << c.radial_points << "), "
-        << og.generated_rings << " rings from the elliptic generator (" << og.generation.iterations
-        << " iterations)\n";
+    if (c_.vortex_centre_given) centre_ = c_.vortex_centre;
+    const grid::OGrid o = grid::make_o_grid(body, centre_, c_.far_radius * chord_, c_.radial_points, true, c_.generated_ratio);
+    og_ = o.grid;
+    generated_rings_ = o.generated_rings;
+    out_ << "O-grid: " << og_.linking.n_points() << " points (" << c_.points << " x " << c_.radial_points << "), "
+         << generated_rings_ << " rings from the elliptic generator (" << og_.generation.iterations
+         << " iterations)\n";
   }
-  const auto t1 = clock::now();
-  flow::SteadyCase sc;
-  sc.U = c.U;
-  sc.sides.assign(static_cast<std::size_t>(og.linking.n_segments()), std::array<flow::SideBc, 4>{});
-  for (const auto& e : c.boundaries) sc.sides[e.segment - 1][grid::side_index(e.side)] = e.bc;
-  if (c.has_cut) sc.cut = flow::WakeCut{c.cut_segment - 1, c.cut_side};
-  sc.kutta = c.kutta && c.has_cut;
-  sc.circulation = c.circulation;
-  sc.vortex_centre = centre;
-  sc.chord = chord;
-  sc.body_segment = c.has_body ? c.body_segment - 1 : -1;
-  sc.body_side = c.body_side;
-  for (const auto& [seg, side] : c.body_more) sc.body_continuations.push_back({seg - 1, side});
-  for (const auto& [seg, side] : c.cut_more) sc.cut_continuations.push_back({seg - 1, side});
-  sc.sharp_trailing_edge = general ? c.sharp : c.section != "circle";
-  const auto t2 = clock::now();
-  flow::SteadySolver solver(og.linking, sc);  // topology and symbolic analysis
-  const auto t3 = clock::now();
-  const flow::SteadyResult r = solver.solve(og.xy);
-  out << std::setprecision(6) << "lift coefficient " << r.lift_coefficient << " (Kutta-Joukowski "
-      << r.kutta_joukowski_lift << "), drag coefficient " << r.drag_coefficient << ", circulation " << r.circulation
-      << "\nunknowns " << r.unknowns << ", assembly+factorisation " << r.assemble_seconds << " s, solve "
-      << r.solve_seconds << " s\n";
 
-  const fs::path dir(opt.out);
-  fs::create_directories(dir);
-  nlohmann::json j;
-  j["input"] = opt.input;
-  j["lift_coefficient"] = r.lift_coefficient;
-  j["drag_coefficient"] = r.drag_coefficient;
-  j["kutta_joukowski_lift_coefficient"] = r.kutta_joukowski_lift;
-  j["circulation"] = r.circulation;
-  j["surface_circulation"] = r.surface_circulation;
-  j["wake_jump"] = r.jump;
-  j["unknowns"] = r.unknowns;
-  j["points"] = og.linking.n_points();
-  j["segments"] = og.linking.n_segments();
-  if (!general) {
-    j["body_points"] = c.points;
-    j["radial_points"] = c.radial_points;
-    j["generated_rings"] = og.generated_rings;
-    j["far_radius_chords"] = c.far_radius;
+  void solve() {
+    const auto t0 = clock::now();
+    solver_ = std::make_unique<flow::SteadySolver>(og_.linking, problem_);  // topology and symbolic analysis
+    symbolic_seconds_ = std::chrono::duration<double>(clock::now() - t0).count();
+    result_ = solver_->solve(og_.xy);
+    const flow::SteadyResult& r = result_;
+    out_ << std::setprecision(6) << "lift coefficient " << r.lift_coefficient << " (Kutta-Joukowski "
+         << r.kutta_joukowski_lift << "), drag coefficient " << r.drag_coefficient << ", circulation "
+         << r.circulation << "\nunknowns " << r.unknowns << ", assembly+factorisation " << r.assemble_seconds
+         << " s, solve " << r.solve_seconds << " s\n";
   }
-  j["chord"] = chord;
-  if (!general) j["alpha_deg"] = c.alpha_deg;
-  j["speed"] = c.U;
-  j["grid_seconds"] = std::chrono::duration<double>(t1 - t0).count();
-  j["symbolic_seconds"] = std::chrono::duration<double>(t3 - t2).count();
-  j["assemble_seconds"] = r.assemble_seconds;
-  j["solve_seconds"] = r.solve_seconds;
-  std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
-  if (c.has_body) {
-    std::ofstream csv(dir / "surface.csv");
-    csv << "x,y,s,cp,vt\n" << std::setprecision(10);
-    for (std::size_t k = 0; k < r.surface.points.size(); ++k)
-      csv << r.surface.x[k] << ',' << r.surface.y[k] << ',' << r.surface.s[k] << ',' << r.surface.cp[k] << ','
-          << r.surface.vt[k] << '\n';
-    SEGWAVE_REQUIRE(csv.good(), "error writing " << (dir / "surface.csv").string());
-  }
-  if (!opt.no_vtk) {
-    const grid::Linking& L = og.linking;
-    std::vector<postprocess::FieldBlock> blocks;
-    for (int s = 0; s < L.n_segments(); ++s) {
-      postprocess::FieldBlock b;
-      b.name = "segment " + std::to_string(s + 1);
-      b.ni = L.il(s), b.nj = L.jl(s);
-      auto& phi = b.scalars["phi"];
-      auto& cp = b.scalars["cp"];
-      auto& vel = b.vectors["velocity"];
-      std::vector<std::vector<double>> jumps;
-      for (std::size_t k = 0; k < solver.laplace().cuts().size(); ++k)
-        jumps.push_back(std::vector<double>(solver.laplace().cut_points(static_cast<int>(k)).size(), r.jump));
-      grid::segment_coordinates(L, og.xy, s, b.x, b.y);  // ghost corners completed as parallelograms
-      for (int jj = 0; jj < b.nj; ++jj)
-        for (int ii = 0; ii < b.ni; ++ii) {
-          int li = ii, lj = jj;
-          if (L.global(s, li, lj) < 0) {  // ghost corner (irregular junction): the inner corner's values
-            li = ii == 0 ? 1 : ii - 1;
-            lj = jj == 0 ? 1 : jj - 1;
-          }
-          const int g = L.global(s, li, lj);
-          phi.push_back(flow::local_value(solver.laplace(), r.phi, jumps, s, li, lj));
-          cp.push_back(r.cp[g]);
-          vel[0].push_back(r.velocity.x[g]), vel[1].push_back(r.velocity.y[g]);
-        }
-      blocks.push_back(std::move(b));
+
+  nlohmann::json summary() const {
+    const flow::SteadyResult& r = result_;
+    nlohmann::json j;
+    j["input"] = opt_.input;
+    j["lift_coefficient"] = r.lift_coefficient;
+    j["drag_coefficient"] = r.drag_coefficient;
+    j["kutta_joukowski_lift_coefficient"] = r.kutta_joukowski_lift;
+    j["circulation"] = r.circulation;
+    j["surface_circulation"] = r.surface_circulation;
+    j["wake_jump"] = r.jump;
+    j["unknowns"] = r.unknowns;
+    j["points"] = og_.linking.n_points();
+    j["segments"] = og_.linking.n_segments();
+    if (!general()) {
+      j["body_points"] = c_.points;
+      j["radial_points"] = c_.radial_points;
+      j["generated_rings"] = generated_rings_;
+      j["far_radius_chords"] = c_.far_radius;
     }
-    postprocess::write_field_vtm(dir, "flow", blocks);
+    j["chord"] = chord_;
+    if (!general()) j["alpha_deg"] = c_.alpha_deg;
+    j["speed"] = c_.U;
+    j["grid_seconds"] = grid_seconds_;
+    j["symbolic_seconds"] = symbolic_seconds_;
+    j["assemble_seconds"] = r.assemble_seconds;
+    j["solve_seconds"] = r.solve_seconds;
+    return j;
   }
-  out << "wrote " << (dir / "summary.json").string() << (c.has_body ? ", " + (dir / "surface.csv").string() : "")
-      << (opt.no_vtk ? "" : ", " + (dir / "flow.vtm").string()) << "\n";
-  return 0;
-}
+
+  void output() {
+    const fs::path dir(opt_.out);
+    fs::create_directories(dir);
+    std::ofstream(dir / "summary.json") << summary().dump(2) << "\n";
+    const flow::SteadyResult& r = result_;
+    if (c_.has_body) {
+      std::ofstream csv(dir / "surface.csv");
+      csv << "x,y,s,cp,vt\n" << std::setprecision(10);
+      for (std::size_t k = 0; k < r.surface.points.size(); ++k)
+        csv << r.surface.x[k] << ',' << r.surface.y[k] << ',' << r.surface.s[k] << ',' << r.surface.cp[k] << ','
+            << r.surface.vt[k] << '\n';
+      SEGWAVE_REQUIRE(csv.good(), "error writing " << (dir / "surface.csv").string());
+    }
+    if (!opt_.no_vtk) postprocess::write_vtm(dir, "flow", field_blocks());
+    out_ << "wrote " << (dir / "summary.json").string() << (c_.has_body ? ", " + (dir / "surface.csv").string() : "")
+         << (opt_.no_vtk ? "" : ", " + (dir / "flow.vtm").string()) << "\n";
+  }
+
+  // The segments with phi (as each segment sees it across the cut), cp and the velocity; a
+  // ghost corner (irregular junction) shows its inner corner's values.
+  std::vector<postprocess::StructuredBlock> field_blocks() const {
+    const grid::Linking& L = og_.linking;
+    const flow::SteadyResult& r = result_;
+    auto seen = [&L](grid::LocalPoint p) {
+      if (L.global(p.segment, p.i, p.j) < 0) {
+        p.i = p.i == 0 ? 1 : p.i - 1;
+        p.j = p.j == 0 ? 1 : p.j - 1;
+      }
+      return p;
+    };
+    auto global = [&](const grid::LocalPoint& p) {
+      const grid::LocalPoint q = seen(p);
+      return L.global(q.segment, q.i, q.j);
+    };
+    std::vector<postprocess::StructuredBlock> blocks = segment_blocks(L, og_.xy);
+    add_point_scalar(blocks, L, "phi",
+                     [&](const grid::LocalPoint& p) { return flow::local_value(solver_->laplace(), r.potential, seen(p)); });
+    add_point_scalar(blocks, L, "cp", [&](const grid::LocalPoint& p) { return r.cp[global(p)]; });
+    add_point_vector(blocks, L, "velocity", [&](const grid::LocalPoint& p) {
+      const int g = global(p);
+      return std::array<double, 2>{r.velocity.x[g], r.velocity.y[g]};
+    });
+    return blocks;
+  }
+
+  const RunOptions& opt_;
+  std::ostream& out_;
+  const FlowCase c_;
+  grid::GeneratedGrid og_;  // the grid (an O-grid, or any segmented grid in general mode)
+  int generated_rings_ = 0;
+  double chord_ = 1.0;
+  Point centre_{0.0, 0.0};
+  flow::SteadyCase problem_;
+  std::unique_ptr<flow::SteadySolver> solver_;
+  flow::SteadyResult result_;
+  double grid_seconds_ = 0.0, symbolic_seconds_ = 0.0;
+};
 
 }  // namespace
 
@@ -494,7 +557,8 @@ Subcommand add_run_command(CLI::App& parent) {
             // Cases with a [free_surface] table are time-dependent (docs/free_surface.md).
             if (is_free_surface_case(opt->input))
               return run_free_surface_case(read_free_surface_case(opt->input), opt->out, opt->resume, out, err);
-            return run_flow(*opt, out, err);
+            (void)err;
+            return SteadyRun(*opt, out).run();
           }};
 }
 

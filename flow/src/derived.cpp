@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "segwave/core/differences.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::flow {
@@ -12,49 +13,26 @@ using grid::Coordinates;
 using grid::Linking;
 using grid::Side;
 
-namespace {
-
-int depth_from(const Linking& L, int s, Side side, int i, int j) {
-  switch (side) {
-    case Side::East: return L.il(s) - 1 - i;
-    case Side::West: return i;
-    case Side::North: return L.jl(s) - 1 - j;
-    default: return j;
-  }
-}
-int along(Side side, int i, int j) { return (side == Side::East || side == Side::West) ? j : i; }
-
-// Derivative at the middle / first / last of three points at abscissae (t0, t1, t2).
-double d_mid(double h1, double h2, double f0, double f1, double f2) {
-  return -h2 / (h1 * (h1 + h2)) * f0 + (h2 - h1) / (h1 * h2) * f1 + h1 / (h2 * (h1 + h2)) * f2;
-}
-double d_first(double h1, double h2, double f0, double f1, double f2) {
-  return -(2 * h1 + h2) / (h1 * (h1 + h2)) * f0 + (h1 + h2) / (h1 * h2) * f1 - h1 / (h2 * (h1 + h2)) * f2;
-}
-double d_last(double h1, double h2, double f0, double f1, double f2) {  // at t2
-  return h2 / (h1 * (h1 + h2)) * f0 - (h1 + h2) / (h1 * h2) * f1 + (2 * h2 + h1) / (h2 * (h1 + h2)) * f2;
-}
-
-}  // namespace
-
-double local_value(const LaplaceSolver& solver, const std::vector<double>& phi,
-                   const std::vector<std::vector<double>>& jumps, int s, int i, int j) {
+double local_value(const LaplaceSolver& solver, const Potential& potential, const grid::LocalPoint& p) {
   const Linking& L = solver.linking();
-  double v = phi[L.global(s, i, j)];
+  const auto& jumps = potential.jumps;
+  const int s = p.segment, i = p.i, j = p.j;
+  double v = potential.phi[L.global(s, i, j)];
   for (std::size_t c = 0; c < solver.cuts().size() && c < jumps.size(); ++c) {
-    const WakeCut& cut = solver.cuts()[c];
+    const grid::SideRef& cut = solver.cuts()[c];
     if (cut.segment != s || jumps[c].empty()) continue;
-    if (depth_from(L, s, cut.side, i, j) <= 1) {
-      v += jumps[c][along(cut.side, i, j)];
+    const grid::SidePosition at = grid::side_position(L.il(s), L.jl(s), cut.side, i, j);
+    if (at.depth <= 1) {
+      v += jumps[c][at.k];
       break;  // a local point is shifted once (chained cuts share end points, with equal jumps)
     }
   }
   return v;
 }
 
-PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
-                          const std::vector<std::vector<double>>& jumps) {
+PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, const Potential& potential) {
   const Linking& L = solver.linking();
+  const std::vector<double>& phi = potential.phi;
   const int np = L.n_points();
   PointField out;
   out.x.assign(static_cast<std::size_t>(np), 0.0);
@@ -74,7 +52,9 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
     }
     const grid::LocalPoint p = L.kind(g) == grid::PointKind::Interior ? L.host(g) : L.copies(g).front();
     const int s = p.segment, il = L.il(s), jl = L.jl(s);
-    auto derivative = [&](bool along_i, auto value) {
+    enum class Along { Xi, Eta };
+    auto derivative = [&](Along along, auto value) {
+      const bool along_i = along == Along::Xi;
       const int n = along_i ? il : jl, m = along_i ? p.i : p.j;
       auto at = [&](int k) { return along_i ? value(k, p.j) : value(p.i, k); };
       if (m > 0 && m < n - 1) return 0.5 * (at(m + 1) - at(m - 1));
@@ -83,9 +63,9 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
     };
     auto fx = [&](int i, int j) { return xy.x[L.global(s, i, j)]; };
     auto fy = [&](int i, int j) { return xy.y[L.global(s, i, j)]; };
-    auto fp = [&](int i, int j) { return local_value(solver, phi, jumps, s, i, j); };
-    const double xi_x = derivative(true, fx), xi_y = derivative(true, fy), xi_p = derivative(true, fp);
-    const double et_x = derivative(false, fx), et_y = derivative(false, fy), et_p = derivative(false, fp);
+    auto fp = [&](int i, int j) { return local_value(solver, potential, {s, i, j}); };
+    const double xi_x = derivative(Along::Xi, fx), xi_y = derivative(Along::Xi, fy), xi_p = derivative(Along::Xi, fp);
+    const double et_x = derivative(Along::Eta, fx), et_y = derivative(Along::Eta, fy), et_p = derivative(Along::Eta, fp);
     const double det = xi_x * et_y - et_x * xi_y;
     out.x[g] = (et_y * xi_p - xi_y * et_p) / det;
     out.y[g] = (-et_x * xi_p + xi_x * et_p) / det;
@@ -93,19 +73,9 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
   return out;
 }
 
-BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
-                         const std::vector<std::vector<double>>& jumps, int segment, Side side, double U,
-                         bool sharp_edge) {
-  return body_surface(solver, xy, phi, jumps, std::vector<BodySide>{{segment, side}}, U, sharp_edge);
-}
-
-BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const std::vector<double>& phi,
-                         const std::vector<std::vector<double>>& jumps, const std::vector<BodySide>& pieces, double U,
-                         bool sharp_edge) {
-  const Linking& L = solver.linking();
-  BodySurface b;
+BodyLoop body_loop(const Linking& L, const std::vector<grid::SideRef>& pieces) {
+  BodyLoop b;
   SEGWAVE_REQUIRE(!pieces.empty(), "flow: a body needs at least one side");
-  std::vector<grid::LocalPoint> loc;
   for (std::size_t piece = 0; piece < pieces.size() && !b.closed; ++piece) {
     const int segment = pieces[piece].segment;
     const Side side = pieces[piece].side;
@@ -119,14 +89,13 @@ BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, con
       if (piece > 0 && k == 0) {
         // The next piece starts where it overlaps the previous one: drop the overlap.
         const auto it = std::find(b.points.begin() + 1, b.points.end(), g);
-        SEGWAVE_REQUIRE(it != b.points.end(), "flow: body side " << piece + 1 << " (segment " << segment + 1 << ", "
-                                                                 << grid::side_name(side)
+        SEGWAVE_REQUIRE(it != b.points.end(), "flow: body side " << piece + 1 << " (" << grid::side_label(pieces[piece])
                                                                  << ") does not continue the previous one");
         const auto keep = static_cast<std::size_t>(it - b.points.begin());
         b.points.resize(keep);
-        loc.resize(keep);
+        b.local.resize(keep);
       }
-      loc.push_back(p);
+      b.local.push_back(p);
       b.points.push_back(g);
       if (b.points.size() > 1 && g == b.points.front()) {
         b.closed = true;
@@ -134,29 +103,37 @@ BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, con
       }
     }
   }
+  SEGWAVE_REQUIRE(b.points.size() >= 4, "flow: the body on " << grid::side_label(pieces[0]) << " has fewer than 4 points");
+  return b;
+}
+
+BodySurface body_surface(const LaplaceSolver& solver, const Coordinates& xy, const Potential& potential,
+                         const BodyLoop& loop, double U, LoopEnds ends) {
+  BodySurface b;
+  b.points = loop.points;
+  b.closed = loop.closed;
   const int N = static_cast<int>(b.points.size()) - 1;
-  SEGWAVE_REQUIRE(N >= 3, "flow: body on segment " << pieces[0].segment + 1 << " side "
-                                                   << grid::side_name(pieces[0].side) << " has fewer than 4 points");
   for (int k = 0; k <= N; ++k) {
     b.x.push_back(xy.x[b.points[k]]);
     b.y.push_back(xy.y[b.points[k]]);
-    b.phi.push_back(local_value(solver, phi, jumps, loc[k].segment, loc[k].i, loc[k].j));
+    b.phi.push_back(local_value(solver, potential, loop.local[k]));
   }
   b.s.assign(static_cast<std::size_t>(N + 1), 0.0);
   for (int k = 1; k <= N; ++k) b.s[k] = b.s[k - 1] + std::hypot(b.x[k] - b.x[k - 1], b.y[k] - b.y[k - 1]);
   double area = 0;
   for (int k = 0; k < N; ++k) area += b.x[k] * b.y[k + 1] - b.x[k + 1] * b.y[k];
   b.orientation = area >= 0 ? 1.0 : -1.0;
-  const bool periodic = b.closed && !sharp_edge;
+  const bool periodic = b.closed && ends == LoopEnds::Smooth;
   const double jump_end = b.phi[N] - b.phi[0];  // the cut's jump at point 0 (0 without a cut)
   auto deriv = [&](const std::vector<double>& f, int k, double f_jump) {
-    if (k > 0 && k < N) return d_mid(b.s[k] - b.s[k - 1], b.s[k + 1] - b.s[k], f[k - 1], f[k], f[k + 1]);
+    if (k > 0 && k < N)
+      return derivative_middle(b.s[k] - b.s[k - 1], b.s[k + 1] - b.s[k], f[k - 1], f[k], f[k + 1]);
     if (periodic) {  // neighbours across the closing point
       const double h1 = b.s[N] - b.s[N - 1], h2 = b.s[1] - b.s[0];
-      return d_mid(h1, h2, f[N - 1] - f_jump, f[0], f[1]);
+      return derivative_middle(h1, h2, f[N - 1] - f_jump, f[0], f[1]);
     }
-    if (k == 0) return d_first(b.s[1] - b.s[0], b.s[2] - b.s[1], f[0], f[1], f[2]);
-    return d_last(b.s[N - 1] - b.s[N - 2], b.s[N] - b.s[N - 1], f[N - 2], f[N - 1], f[N]);
+    if (k == 0) return derivative_end(b.s[1] - b.s[0], b.s[2] - b.s[0], f[0], f[1], f[2]);
+    return derivative_end(b.s[N - 1] - b.s[N], b.s[N - 2] - b.s[N], f[N], f[N - 1], f[N - 2]);
   };
   for (int k = 0; k <= N; ++k) {
     double tx = deriv(b.x, k, 0.0), ty = deriv(b.y, k, 0.0);

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/core/input_file.hpp"
+#include "segwave/grid/number_text.hpp"
 
 namespace segwave::grid {
 
@@ -15,14 +15,24 @@ void write_restart(const std::filesystem::path& file, const GridSpec& spec, cons
                    const Coordinates& xy) {
   // A later run starts from this file: durable, and either complete or the previous one.
   AtomicFile f(file, Durability::Durable);
-  std::ostream& out = f.stream();
-  out << "segwave-restart 1\n" << format_deck(spec) << "mesh\n";
+  std::string text = "segwave-restart 1\n" + format_deck(spec) + "mesh\n";
   const auto blocks = grid_blocks(linking, xy);
-  out << std::setprecision(17);
+  std::size_t points = 0;
+  for (const auto& b : blocks) points += b.x.size();
+  text.reserve(text.size() + 48 * points + 16 * blocks.size());
   for (const auto& b : blocks) {
-    out << b.ni << ' ' << b.nj << '\n';
-    for (std::size_t k = 0; k < b.x.size(); ++k) out << b.x[k] << ' ' << b.y[k] << '\n';
+    append_number(text, static_cast<long>(b.ni));
+    text += ' ';
+    append_number(text, static_cast<long>(b.nj));
+    text += '\n';
+    for (std::size_t k = 0; k < b.x.size(); ++k) {
+      append_number(text, b.x[k]);
+      text += ' ';
+      append_number(text, b.y[k]);
+      text += '\n';
+    }
   }
+  f.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
   f.commit();
 }
 

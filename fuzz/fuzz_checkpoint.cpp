@@ -3,7 +3,7 @@
 
 #include "fuzz_input.hpp"
 #include "segwave/core/error.hpp"
-#include "segwave/coupling/free_surface.hpp"
+#include "segwave/coupling/checkpoint.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

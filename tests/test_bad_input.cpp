@@ -32,6 +32,7 @@ struct BadInput {
   std::vector<std::string> args;    ///< segwave's arguments
   std::vector<std::string> expect;  ///< fragments the error output must contain
   std::vector<std::string> env{};   ///< NAME=value added to the environment
+  int status = 1;                   ///< the exit status (2: the command line itself is wrong)
 };
 
 // `segwave grid <input> --out <out>`: the grid inputs (decks and TOML grid cases).
@@ -42,6 +43,23 @@ BadInput grid(std::string name, std::string input, std::vector<std::string> expe
 // `segwave grid --restart <input> --out <out>`.
 BadInput restart(std::string name, std::string input, std::vector<std::string> expect) {
   return {std::move(name), std::move(input), {"grid", "--restart", "{in}", "--out", "{out}"}, std::move(expect)};
+}
+
+// `segwave run <input> --out <out>`: free-surface and steady cases.
+BadInput run(std::string name, std::string input, std::vector<std::string> expect) {
+  return {std::move(name), std::move(input), {"run", "{in}", "--out", "{out}"}, std::move(expect)};
+}
+
+// `segwave run <tank case> --resume <input> --out <out>`: checkpoints.
+BadInput resume(std::string name, std::string input, std::vector<std::string> expect) {
+  return {std::move(name), std::move(input),
+          {"run", "{data}/../../cases/standing_wave_tank/standing_wave_tank.toml", "--resume", "{in}", "--out", "{out}"},
+          std::move(expect)};
+}
+
+// `segwave linear <input> --out <out>`.
+BadInput linear(std::string name, std::string input, std::vector<std::string> expect) {
+  return {std::move(name), std::move(input), {"linear", "{in}", "--out", "{out}"}, std::move(expect)};
 }
 
 std::vector<BadInput> rows() {
@@ -87,6 +105,63 @@ std::vector<BadInput> rows() {
       grid("toml_relaxation", "grid_toml/relaxation.toml", {"{in}:2: sor.relaxation = 2.5: must be in (0, 2)"}),
       grid("toml_syntax", "grid_toml/syntax.toml", {"{in}:4:"}),
       grid("toml_two_shapes", "grid_toml/two_shapes.toml", {"{in}:4: [segment[1].south]: a fixed side needs exactly one of points, line, arc (found 2)"}),
+      // Free-surface cases (cases/src/free_surface_case.cpp, through the strict TOML reader)
+      run("fs_unknown_key", "free_surface/unknown_key.toml", {"{in}:8: free_surface.max_slop = 0.8: unknown key (allowed in [free_surface]: gravity, speed"}),
+      run("fs_end_time_string", "free_surface/end_time_string.toml", {"{in}:8: free_surface.end_time = \"0.5\": expected a number in (0, 1e6], found a string"}),
+      run("fs_end_time_inf", "free_surface/end_time_inf.toml", {"{in}:8: free_surface.end_time = inf: must be a finite number in (0, 1e6]"}),
+      run("fs_end_time_1e30", "free_surface/end_time_1e30.toml", {"{in}:8: free_surface.end_time = 1e30: must be in (0, 1e6]"}),
+      run("fs_courant_0", "free_surface/courant_0.toml", {"{in}:8: free_surface.courant = 0: must be in (0, 1]"}),
+      run("fs_courant_negative", "free_surface/courant_negative.toml", {"{in}:8: free_surface.courant = -0.5: must be in (0, 1]"}),
+      run("fs_dt_inf", "free_surface/dt_inf.toml", {"{in}:8: free_surface.dt = inf: must be a finite number in [0, 1000]"}),
+      run("fs_dt_nan", "free_surface/dt_nan.toml", {"{in}:8: free_surface.dt = nan: must be a finite number in [0, 1000]"}),
+      run("fs_dt_string", "free_surface/dt_string.toml", {"{in}:8: free_surface.dt = \"0.0113\": expected a number in [0, 1000], found a string"}),
+      run("fs_output_every_64_bit", "free_surface/output_every_64_bit.toml", {"{in}:8: free_surface.output_every = 4294967297: must be in [1, 2147483647]"}),
+      run("fs_amplitude_nan", "free_surface/amplitude_nan.toml", {"{in}:7: free_surface.amplitude = nan: must be a finite number in [-1000, 1000]"}),
+      run("fs_filter_points_6", "free_surface/filter_points_6.toml", {"{in}:8: free_surface.filter_points = 6: the smoothing filter has 5 or 7 points"}),
+      run("fs_too_many_steps", "free_surface/too_many_steps.toml", {"{in}: free_surface.end_time = 1e+06 s with dt = 1e-06 s is 1e+12 steps (at most 1e+09"}),
+      run("fs_grid_typo", "free_surface/grid_typo.toml", {"{in}:4: grid.tolerence = 1e-9: unknown key (allowed in [grid]: input, surface, body, wake"}),
+      run("fs_grid_missing", "free_surface/grid_missing.toml", {"{in}:2: grid.input = \"no_such_grid.toml\": {data}/free_surface/no_such_grid.toml: cannot read the TOML file: No such file or directory"}),
+      run("fs_no_grid_table", "free_surface/no_grid_table.toml", {"{in}: grid: missing (required)"}),
+      run("fs_surface_segment_3", "free_surface/surface_segment_3.toml", {"{in}:3: grid.surface[2] = [3, \"north\"]: the segment must be 1..2 (the grid has 2)"}),
+      run("fs_surface_string", "free_surface/surface_string.toml", {"{in}:3: grid.surface = \"north\": expected a list of [segment, \"side\"] pairs, found a string"}),
+      run("fs_surface_matched_side", "free_surface/surface_matched_side.toml", {"{in}:3: grid.surface = [[1, \"east\"]]: segment 1 side East of", "tank_grid.toml is a matched side"}),
+      run("fs_table_typo", "free_surface/table_typo.toml", {"{in}:5: [free_surfce]: unknown table (allowed at the top level: stream, grid, body, boundary, wake)"}),
+      run("fs_beach_length_0", "free_surface/beach_length_0.toml", {"{in}:11: beach[1].end = 1: equals start (a beach has a length)"}),
+      run("fs_reference_kind", "free_surface/reference_kind.toml", {"{in}:10: reference.kind = \"standing\": must be one of \"standing_wave\", \"cylinder\", \"duncan\""}),
+      // Steady cases (cases/src/run_command.cpp)
+      run("steady_unknown_key", "steady/unknown_key.toml", {"{in}:10: body.chrod = 1: unknown key (allowed in [body]: section, digits"}),
+      run("steady_speed_0", "steady/speed_0.toml", {"{in}:2: stream.speed = 0: must not be 0"}),
+      run("steady_speed_string", "steady/speed_string.toml", {"{in}:2: stream.speed = \"fast\": expected a number in [-1000, 1000], found a string"}),
+      run("steady_alpha_nan", "steady/alpha_nan.toml", {"{in}:8: body.alpha_deg = nan: must be a finite number in (-90, 90)"}),
+      run("steady_points_64_bit", "steady/points_64_bit.toml", {"{in}:9: body.points = 1099511627776: must be in [16, 1048576]"}),
+      run("steady_condition_unknown", "steady/condition_unknown.toml", {"{in}:24: boundary[2].condition = \"slip\": must be one of \"body\", \"wall\""}),
+      {"steady_resume", "steady/resume_steady.toml", {"run", "{in}", "--resume", "{data}/checkpoint/other_case.txt", "--out", "{out}"}, {"{in}: --resume {data}/checkpoint/other_case.txt: a steady case (no [free_surface] table) has no checkpoint to continue from"}},
+      // The linear reference's cases (cases/src/linear_command.cpp)
+      linear("linear_unknown_key", "linear/unknown_key.toml", {"{in}:8: body.radius_typo: unknown key (known: section, digits, chord, alpha_deg, radius, depth)"}),
+      linear("linear_depth_inf", "linear/depth_inf.toml", {"{in}:8: body.depth: inf (need a finite number)"}),
+      linear("linear_count_64_bit", "linear/count_64_bit.toml", {"{in}:15: panels.count: 4294967552 (does not fit an int)"}),
+      // Checkpoints (coupling/src/checkpoint.cpp, the run's checks)
+      resume("checkpoint_other_case", "checkpoint/other_case.txt", {"{in}:2: case fnv1a64-0000000000000000: the checkpoint belongs to another case"}),
+      resume("checkpoint_format_1", "checkpoint/format_1.txt", {"{in}:1: checkpoint format 1: this program reads format 2"}),
+      resume("checkpoint_not_a_checkpoint", "checkpoint/not_a_checkpoint.txt", {"{in}:1: expected the header 'segwave-checkpoint 2'"}),
+      resume("checkpoint_negative_step", "checkpoint/negative_step.txt", {"{in}:3: step = -5: must be >= 0"}),
+      resume("checkpoint_step_1e300", "checkpoint/step_1e300.txt", {"{in}:3: step = '1e300': expected an integer (64-bit)"}),
+      resume("checkpoint_step_nan", "checkpoint/step_nan.txt", {"{in}:3: step = 'nan': expected an integer (64-bit)"}),
+      resume("checkpoint_time_inf", "checkpoint/time_inf.txt", {"{in}:3: time = inf: must be finite"}),
+      resume("checkpoint_eta_nan", "checkpoint/eta_nan.txt", {"{in}:5: eta = nan: must be finite"}),
+      resume("checkpoint_station_count_1e30", "checkpoint/station_count_1e30.txt", {"{in}:4: stations = '1e30': expected an integer (64-bit)"}),
+      resume("checkpoint_negative_station_count", "checkpoint/negative_station_count.txt", {"{in}:4: stations count -1: must be from 0 to"}),
+      resume("checkpoint_station_count_huge", "checkpoint/station_count_huge.txt", {"{in}:4: stations count 999999999999: must be from 0 to 29 (what the rest of the file can hold)"}),
+      resume("checkpoint_negative_wake_count", "checkpoint/negative_wake_count.txt", {"{in}:7: wake count -1: must be from 0 to"}),
+      resume("checkpoint_truncated", "checkpoint/truncated.txt", {"{in}:6: the file ends where a station 'x eta phi_s' should be"}),
+      resume("checkpoint_directory", "checkpoint", {"{in}: is a directory, not a checkpoint"}),
+      resume("checkpoint_missing", "checkpoint/no_such_checkpoint.txt", {"{in}: cannot read the checkpoint: No such file or directory"}),
+      // The command line
+      {"cli_out_is_a_file", "cli/out_is_a_file.txt", {"grid", "{data}/../../cases/mesh1/mesh1.inp", "--out", "{in}"}, {"segwave grid: error: filesystem error: cannot create directories: Not a directory [{in}]"}},
+      {"cli_out_below_a_file", "cli/out_is_a_file.txt", {"grid", "{data}/../../cases/mesh1/mesh1.inp", "--out", "{in}/out"}, {"filesystem error: cannot create directories: Not a directory [{in}/out]"}},
+      {"cli_out_in_proc", "../../cases/mesh1/mesh1.inp", {"grid", "{in}", "--out", "/proc/segwave_out"}, {"filesystem error: cannot create directories: No such file or directory [/proc/segwave_out]"}},
+      {"cli_max_iterations_0", "../../cases/mesh1/mesh1.inp", {"grid", "{in}", "--max-iterations", "0", "--out", "{out}"}, {"--max-iterations: Value 0 not in range 1 to 1000000"}, {}, 2},
+      {"cli_tolerance_negative", "../../cases/mesh1/mesh1.inp", {"grid", "{in}", "--tolerance", "-1", "--out", "{out}"}, {"--tolerance: '-1': the tolerance must be a number in (0, 1]"}, {}, 2},
   };
 }
 
@@ -164,7 +239,7 @@ TEST_P(BadInputTest, ExitsWithStatus1NamingTheProblemAndWritesNothing) {
   std::vector<std::string> args;
   for (const auto& a : row.args) args.push_back(substitute(a, in, out));
   const ProgramRun r = run_program(args, row.env, dir);
-  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_EQ(r.status, row.status) << r.out << r.err;
   for (const auto& f : row.expect) {
     const std::string fragment = substitute(f, in, out);
     EXPECT_NE(r.err.find(fragment), std::string::npos) << "stderr:\n" << r.err << "lacks:\n" << fragment;
@@ -186,5 +261,5 @@ TEST(BadInputTable, EveryInputIsARowAndEveryRowIsDistinct) {
       const std::string rel = fs::relative(e.path(), data_dir()).string();
       EXPECT_TRUE(used.count(rel)) << "tests/bad_input/" << rel << " is not the input of any row";
     }
-  EXPECT_GE(rows().size(), 25u);
+  EXPECT_GE(rows().size(), 60u);
 }

@@ -212,8 +212,8 @@ TEST(FlowNaca, RunCommandHelpAndInputErrors) {
   std::ostringstream out2, err2;
   EXPECT_EQ(app::run_segwave({"run", (dir / "bad.toml").string(), "--out", (dir / "out").string()}, out2, err2), 1);
   const std::string e = err2.str();
-  EXPECT_NE(e.find("bad.toml:3: body.points: 8 (need >= 16)"), std::string::npos) << e;
-  EXPECT_NE(e.find("bad.toml:7: boundary.condition: 'slip'"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.toml:3: body.points = 8: must be in [16, 1048576]"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.toml:7: boundary[1].condition = \"slip\": must be one of"), std::string::npos) << e;
   EXPECT_NE(e.find("no [[boundary]] for segment 1 side North"), std::string::npos) << e;
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "segwave/coupling/checkpoint.hpp"
 #include "segwave/coupling/free_surface.hpp"
 #include "segwave/coupling/tank_dtn.hpp"
 #include "segwave/core/error.hpp"
@@ -138,8 +139,10 @@ TEST(FreeSurface, CheckpointResumeGivesTheUninterruptedResult) {
   for (int n = 0; n < 100; ++n) rk.step(a, dt);
   for (int n = 0; n < 50; ++n) rk.step(b, dt);
   const auto file = std::filesystem::temp_directory_path() / "segwave_checkpoint_test.txt";
-  write_checkpoint(file, b);
-  FreeSurfaceState c = read_checkpoint(file);
+  Checkpoint checkpoint;
+  checkpoint.state = b;
+  write_checkpoint(file, checkpoint);
+  FreeSurfaceState c = read_checkpoint(file).state;
   for (int n = 0; n < 50; ++n) rk.step(c, dt);
   EXPECT_EQ(c.step, a.step);
   EXPECT_EQ(c.time, a.time);

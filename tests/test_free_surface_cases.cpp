@@ -10,7 +10,7 @@
 
 #include "case_harness.hpp"
 #include "commands.hpp"
-#include "segwave/coupling/free_surface.hpp"
+#include "segwave/coupling/checkpoint.hpp"
 
 using namespace segwave;
 namespace fs = std::filesystem;
@@ -58,8 +58,8 @@ TEST(StandingWaveTankCase, ResumedRunEqualsTheUninterruptedRun) {
                              out, err),
             0)
       << err.str();
-  const auto a = coupling::read_checkpoint(dir / "full" / "checkpoint.txt");
-  const auto b = coupling::read_checkpoint(dir / "resumed" / "checkpoint.txt");
+  const auto a = coupling::read_checkpoint(dir / "full" / "checkpoint.txt").state;
+  const auto b = coupling::read_checkpoint(dir / "resumed" / "checkpoint.txt").state;
   EXPECT_EQ(a.step, b.step);
   double d = 0;
   for (std::size_t k = 0; k < a.eta.size(); ++k) d = std::max(d, std::abs(a.eta[k] - b.eta[k]));
@@ -76,6 +76,6 @@ TEST(StandingWaveTankCase, BadCaseFileIsRejectedBeforeAnyOutput) {
   EXPECT_FALSE(fs::exists(dir / "out"));
   const std::string e = err.str();
   EXPECT_NE(e.find("nowhere.toml"), std::string::npos) << e;
-  EXPECT_NE(e.find("bad.toml:3: surface: each entry is [segment"), std::string::npos) << e;
-  EXPECT_NE(e.find("end_time must be positive"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.toml:3: grid.surface[1] = [1, \"up\"]: the side must be"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.toml:5: free_surface.end_time = -1: must be in (0, 1e6]"), std::string::npos) << e;
 }

@@ -13,7 +13,7 @@
 
 #include "case_harness.hpp"
 #include "commands.hpp"
-#include "segwave/coupling/free_surface.hpp"
+#include "segwave/coupling/checkpoint.hpp"
 
 using namespace segwave;
 namespace fs = std::filesystem;
@@ -25,12 +25,13 @@ const std::string coarse_deck = (cases / "duncan1983" / "resolution" / "coarse.i
 
 fs::path fresh(const std::string& name) { return case_harness::test_output_dir("hydrofoil_" + name); }
 
-fs::path translating(const fs::path& dir, double end_time) {
+fs::path translating(const fs::path& dir, double end_time, int checkpoint_every = 200) {
   return case_harness::case_variant(cases / "translating_hydrofoil" / "translating_hydrofoil.toml", dir,
                                     "translating_" + std::to_string(end_time) + ".toml",
                                     {{"input = ", "input = \"" + coarse_deck + "\""},
                                      {"end_time = ", "end_time = " + std::to_string(end_time)},
-                                     {"output_every = ", "output_every = 20"}});
+                                     {"output_every = ", "output_every = 20"},
+                                     {"checkpoint_every = ", "checkpoint_every = " + std::to_string(checkpoint_every)}});
 }
 
 int run(const std::vector<std::string>& args, std::string* err_text = nullptr) {
@@ -82,32 +83,34 @@ TEST(TranslatingHydrofoilCase, CutDownImpulsiveStartBuildsCirculationAndWaves) {
 }
 
 TEST(TranslatingHydrofoilCase, ResumedLiftingRunEqualsTheUninterruptedRun) {
+  // dt = 0.0224 s: 0.3 s is 14 steps, a checkpoint step with checkpoints every 7 (a run
+  // continues after a checkpoint as a run resumed from it does), 0.6 s 27 steps.
   const fs::path dir = fresh("resume");
-  ASSERT_EQ(run({"run", translating(dir, 0.6).string(), "--out", (dir / "full").string()}), 0);
-  ASSERT_EQ(run({"run", translating(dir, 0.3).string(), "--out", (dir / "half").string()}), 0);
+  ASSERT_EQ(run({"run", translating(dir, 0.6, 7).string(), "--out", (dir / "full").string()}), 0);
+  ASSERT_EQ(run({"run", translating(dir, 0.3, 7).string(), "--out", (dir / "half").string()}), 0);
   std::string err;
-  ASSERT_EQ(run({"run", translating(dir, 0.6).string(), "--out", (dir / "resumed").string(), "--resume",
+  ASSERT_EQ(run({"run", translating(dir, 0.6, 7).string(), "--out", (dir / "half").string(), "--resume",
                  (dir / "half" / "checkpoint.txt").string()},
                 &err),
             0)
       << err;
-  const auto a = coupling::read_checkpoint(dir / "full" / "checkpoint.txt");
-  const auto b = coupling::read_checkpoint(dir / "resumed" / "checkpoint.txt");
+  const auto a = coupling::read_checkpoint(dir / "full" / "checkpoint.txt").state;
+  const auto b = coupling::read_checkpoint(dir / "half" / "checkpoint.txt").state;
   ASSERT_EQ(a.step, b.step);
-  ASSERT_EQ(a.wake_jump.size(), b.wake_jump.size());
   ASSERT_FALSE(a.wake_jump.empty());
-  double d_eta = 0, d_phi = 0, d_wake = 0;
-  for (std::size_t k = 0; k < a.eta.size(); ++k) {
-    d_eta = std::max(d_eta, std::abs(a.eta[k] - b.eta[k]));
-    d_phi = std::max(d_phi, std::abs(a.phi_s[k] - b.phi_s[k]));
+  // Bit for bit: the checkpoint carries the grid, the pressure history and the records.
+  EXPECT_EQ(a.eta, b.eta);
+  EXPECT_EQ(a.phi_s, b.phi_s);
+  EXPECT_EQ(a.wake_jump, b.wake_jump);
+  EXPECT_EQ(a.circulation, b.circulation);
+  // The time series too (free_surface.csv holds the stopped run's extra final profile).
+  for (const char* f : {"history.csv", "forces.csv"}) {
+    std::ifstream fa(dir / "full" / f), fb(dir / "half" / f);
+    std::stringstream sa, sb;
+    sa << fa.rdbuf();
+    sb << fb.rdbuf();
+    EXPECT_EQ(sa.str(), sb.str()) << f;
   }
-  for (std::size_t k = 0; k < a.wake_jump.size(); ++k) d_wake = std::max(d_wake, std::abs(a.wake_jump[k] - b.wake_jump[k]));
-  std::printf("resume: max differences eta %.2e m, phi_s %.2e, wake %.2e m^2/s\n", d_eta, d_phi, d_wake);
-  // Only the grid's warm start differs (regenerated to 1e-7 m at every stage).
-  EXPECT_LT(d_eta, 1e-9);
-  EXPECT_LT(d_phi, 1e-9);
-  EXPECT_LT(d_wake, 1e-9);
-  EXPECT_NEAR(a.circulation, b.circulation, 1e-9);
 }
 
 TEST(DuncanCase, CutDownRunAgainstTheMeasuredProfile) {

@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "algebraic_command.hpp"
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/grid/algebraic.hpp"
 #include "segwave/grid/curve.hpp"
 #include "segwave/core/error.hpp"
@@ -105,21 +106,26 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
   const fs::path dir(o.out);
   fs::create_directories(dir);
   {
-    std::ofstream f(dir / "grid.csv");
+    AtomicFile file(dir / "grid.csv");
+    std::ostream& f = file.stream();
     f << std::setprecision(15) << "i,j,r,x,y\n";
     for (int j = 0; j < g.nj; ++j)
       for (int i = 0; i < g.ni; ++i)
         f << i << ',' << j << ',' << r[static_cast<std::size_t>(j)] << ',' << g.at(i, j).x << ',' << g.at(i, j).y << '\n';
+    file.commit();
   }
   {
-    std::ofstream f(dir / "surfaces.csv");
+    AtomicFile file(dir / "surfaces.csv");
+    std::ostream& f = file.stream();
     f << std::setprecision(15) << "surface,i,x,y\n";
     for (std::size_t k = 0; k < surfaces.size(); ++k)
       for (std::size_t i = 0; i < surfaces[k].size(); ++i)
         f << k + 1 << ',' << i << ',' << surfaces[k][i].x << ',' << surfaces[k][i].y << '\n';
+    file.commit();
   }
   {
-    std::ofstream f(dir / "blending.txt");
+    AtomicFile file(dir / "blending.txt");
+    std::ostream& f = file.stream();
     f << "# mesh index, r, interval k, G_k(r), G_k+1(r)   (the algebraic mesh generation report's Table 1 layout)\n"
       << std::fixed;
     for (int j = 0; j < g.nj; ++j) {
@@ -131,6 +137,7 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
       f << std::setw(3) << j + 1 << std::setw(7) << std::setprecision(2) << rr << std::setw(3) << k << std::setw(6)
         << two(b[static_cast<std::size_t>(k - 1)]) << std::setw(6) << two(b[static_cast<std::size_t>(k)]) << '\n';
     }
+    file.commit();
   }
   postprocess::StructuredBlock block{"multi-surface", g.ni, g.nj, g.x, g.y, {}, {}, {}};
   postprocess::write_vtm(dir, "grid", {block});

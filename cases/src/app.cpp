@@ -1,4 +1,8 @@
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <optional>
+#include <stdexcept>
 
 #include "algebraic_command.hpp"
 #include "commands.hpp"
@@ -18,6 +22,36 @@ void echo_options(const CLI::App& sub, std::ostream& out) {
   }
   out << '\n';
 }
+
+namespace {
+
+// The --out directory of a command when the command creates it (it does not exist yet):
+// a command that fails with an exception leaves no partial output there (unless it holds a
+// checkpoint to resume from).
+std::optional<std::filesystem::path> created_out_dir(const CLI::App& sub) {
+  const CLI::Option* opt = sub.get_option_no_throw("--out");
+  if (!opt || opt->count() == 0 || opt->results().front().empty()) return std::nullopt;
+  const std::filesystem::path dir(opt->results().front());
+  std::error_code ec;
+  if (std::filesystem::symlink_status(dir, ec).type() != std::filesystem::file_type::not_found || ec)
+    return std::nullopt;
+  return dir;
+}
+
+// The message of an exception that is not a segwave::Error (a failure of the system or the
+// library, not of the input as read).
+std::string describe(const std::exception& e) {
+  // "filesystem error: cannot create directories: Not a directory [out]": the operation,
+  // the system's reason and the paths.
+  if (dynamic_cast<const std::filesystem::filesystem_error*>(&e)) return e.what();
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+    return "out of memory (the case needs more memory than this machine or ulimit -v allows)";
+  if (dynamic_cast<const std::length_error*>(&e))
+    return std::string("a size is too large to allocate (") + e.what() + ")";
+  return std::string("internal error: ") + e.what();
+}
+
+}  // namespace
 
 int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"segwave: segmented boundary-fitted grids and free-surface potential flow"};
@@ -45,11 +79,22 @@ int run_segwave(const std::vector<std::string>& args, std::ostream& out, std::os
   for (const Subcommand& sub : subs) {
     if (!sub.app->parsed()) continue;
     echo_options(*sub.app, out);
+    const std::optional<std::filesystem::path> created = created_out_dir(*sub.app);
+    auto fail = [&](const std::string& message) {
+      err << "segwave " << sub.app->get_name() << ": error: " << message << "\n";
+      std::error_code ec;
+      // A directory with a checkpoint is kept: it is the last good state of a run.
+      if (created && !std::filesystem::exists(*created / "checkpoint.txt", ec)) std::filesystem::remove_all(*created, ec);
+      return 1;
+    };
     try {
       return sub.run(out, err);
     } catch (const segwave::Error& e) {
-      err << "segwave " << sub.app->get_name() << ": error: " << e.what() << "\n";
-      return 1;
+      return fail(e.what());
+    } catch (const std::exception& e) {
+      return fail(describe(e));
+    } catch (...) {
+      return fail("internal error: an unknown exception");
     }
   }
   return 2;

@@ -1,18 +1,27 @@
 #include "free_surface_case.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <memory>
 #include <iomanip>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "grid_input.hpp"
 #include "segment_blocks.hpp"
+#include "toml_input.hpp"
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
+#include "segwave/coupling/checkpoint.hpp"
+#include "segwave/grid/deck.hpp"
 #include "segwave/postprocess/plot.hpp"
 #include "segwave/postprocess/reference.hpp"
 #include "segwave/postprocess/vtk.hpp"
@@ -22,166 +31,181 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string where(const fs::path& file, const toml::node* n) {
-  std::string s = file.string();
-  if (n && n->source().begin.line > 0) s += ":" + std::to_string(n->source().begin.line);
-  return s;
+// The sides of a [grid] list that are not fixed sides of the grid (the surface, the body
+// and the wake cut must be fixed sides of the spec).
+void check_fixed(TomlTable& t, std::string_view key, const std::vector<grid::SideRef>& refs, const grid::GridSpec& spec) {
+  for (const grid::SideRef& r : refs)
+    if (r.segment >= 0 && r.segment < spec.n_segments() && !spec.segments[r.segment].side(r.side).fixed())
+      t.problem(key, "segment " + std::to_string(r.segment + 1) + " side " + std::string(grid::side_name(r.side)) +
+                         " of " + spec.source + " is a matched side (the list takes fixed sides)");
 }
 
-std::optional<grid::Side> side_named(const std::string& name) {
-  for (grid::Side s : grid::all_sides) {
-    std::string n(grid::side_name(s));
-    for (char& ch : n) ch = static_cast<char>(std::tolower(ch));
-    if (n == name) return s;
-  }
-  return std::nullopt;
-}
-
-// [[segment, "side"], ...], segments numbered from 1 in the file.
-std::vector<grid::SideRef> sides_from(const toml::node* node, const std::string& key, const fs::path& file,
-                                      std::vector<std::string>& problems) {
-  std::vector<grid::SideRef> out;
-  if (!node) return out;
-  const toml::array* a = node->as_array();
-  if (!a) {
-    problems.push_back(where(file, node) + ": " + key + " must be a list of [segment, \"side\"] pairs");
-    return out;
-  }
-  for (const toml::node& e : *a) {
-    const toml::array* p = e.as_array();
-    std::optional<int64_t> seg = p && p->size() == 2 ? (*p)[0].value<int64_t>() : std::nullopt;
-    std::optional<std::string> side = p && p->size() == 2 ? (*p)[1].value<std::string>() : std::nullopt;
-    std::optional<grid::Side> sd = side ? side_named(*side) : std::nullopt;
-    if (!seg || !sd) {
-      problems.push_back(where(file, &e) + ": " + key + ": each entry is [segment, \"east\"|\"north\"|\"west\"|\"south\"]");
-      continue;
+void read_grid_table(TomlTable& gt, const fs::path& file, TomlDocument& doc, FreeSurfaceCase& c) {
+  std::string input;
+  if (gt.require("input", input)) {
+    const fs::path grid_file = file.parent_path() / input;
+    try {
+      c.spec = read_grid_input(grid_file);
+    } catch (const InputError& e) {
+      // A problem at a line of the grid input stays as it is; one about the file as a whole
+      // (missing, not a file) is said at the case file's line.
+      const std::string at = grid_file.string() + ":";
+      for (const auto& p : e.problems()) {
+        if (p.rfind(at, 0) == 0 && p.size() > at.size() && std::isdigit(static_cast<unsigned char>(p[at.size()])))
+          doc.add_problem(p);
+        else
+          gt.problem("input", p);
+      }
+    } catch (const Error& e) {
+      gt.problem("input", e.what());
     }
-    out.push_back({static_cast<int>(*seg) - 1, *sd});
   }
-  return out;
+  // Segments are checked against the grid when it could be read.
+  const int n = c.spec.n_segments();
+  if (gt.require("surface", c.flow.surface, n) && c.flow.surface.empty())
+    gt.problem("surface", "lists no sides (the free surface needs at least one fixed side)");
+  gt.read("body", c.flow.body.sides, n);
+  gt.read("wake", c.flow.body.cut, n);
+  if (!c.flow.body.cut.empty() && c.flow.body.sides.empty())
+    gt.problem("wake", "a wake cut needs the body sides (body = [[segment, \"side\"], ...])");
+  c.flow.body.sharp_trailing_edge = !c.flow.body.cut.empty();
+  gt.read("sharp_trailing_edge", c.flow.body.sharp_trailing_edge);
+  if (n > 0) {
+    check_fixed(gt, "surface", c.flow.surface, c.spec);
+    check_fixed(gt, "body", c.flow.body.sides, c.spec);
+  }
+  c.flow.generation.tolerance = 1e-7;
+  c.flow.generation.max_iterations = 100;
+  gt.read("tolerance", c.flow.generation.tolerance, Bounds::left_open(0, 1));
+  gt.read("max_iterations", c.flow.generation.max_iterations, IntBounds::closed(1, 100000));
+}
+
+void read_free_surface_table(TomlTable& ft, FreeSurfaceCase& c) {
+  coupling::FreeSurfaceParameters& p = c.parameters;
+  p.max_slope = 0.6;
+  ft.read("gravity", p.gravity, Bounds::left_open(0, 1e3));
+  ft.read("speed", c.speed, Bounds::closed(0, 1e3));
+  ft.read("ramp", c.ramp, Bounds::closed(0, 1e6));
+  ft.read("amplitude", c.amplitude, Bounds::closed(-1e3, 1e3));
+  ft.read("wavenumber", c.wavenumber, Bounds::closed(-1e6, 1e6));
+  ft.read("end_time", c.end_time, Bounds::left_open(0, 1e6));
+  ft.read("dt", c.dt, Bounds::closed(0, 1e3));
+  ft.read("courant", c.courant, Bounds::left_open(0, 1));
+  ft.read("output_every", c.output_every, IntBounds::at_least(1));
+  ft.read("checkpoint_every", c.checkpoint_every, IntBounds::at_least(1));
+  ft.read("filter_every", p.filter_every, IntBounds::at_least(0));
+  if (ft.read("filter_points", p.filter_points, IntBounds::closed(5, 7)) && p.filter_points == 6)
+    ft.problem("filter_points", "the smoothing filter has 5 or 7 points");
+  ft.read("max_slope", p.max_slope, Bounds::left_open(0, 100));
+}
+
+void read_beach(TomlTable& b, FreeSurfaceCase& c) {
+  coupling::DampingZone zone;
+  std::string to = "mean";
+  const bool ok = all_passed({b.require("start", zone.start, Bounds::closed(-1e6, 1e6)),
+                          b.require("end", zone.end, Bounds::closed(-1e6, 1e6)),
+                          b.require("strength", zone.strength, Bounds::closed(0, 1e6)),
+                          b.read("potential", to, {"mean", "zero"}) || !b.has("potential")});
+  if (ok && zone.start == zone.end) b.problem("end", "equals start (a beach has a length)");
+  if (!ok || zone.start == zone.end) return;
+  zone.potential_to_mean = to == "mean";
+  c.parameters.beaches.push_back(zone);
+}
+
+void read_reference(TomlTable& ref, const fs::path& file, FreeSurfaceCase& c) {
+  std::string kind;
+  if (!ref.require("kind", kind, {"standing_wave", "cylinder", "duncan"})) {
+    ref.skip({"depth", "radius", "window", "data", "data_unit"});
+    return;
+  }
+  std::vector<double> window;
+  const bool has_window = kind != "standing_wave" && ref.require("window", window, Bounds::closed(-1e6, 1e6));
+  if (has_window) {
+    if (window.size() != 2 || !(window[0] < window[1]))
+      ref.problem("window", "expected [x0, x1] with x0 < x1 (m)");
+    else
+      c.window_begin = window[0], c.window_end = window[1];
+  }
+  double depth = 0;
+  if (kind == "standing_wave") {
+    if (ref.require("depth", depth, Bounds::left_open(0, 1e6))) {
+      if (c.wavenumber > 0)
+        c.linear_period = postprocess::standing_wave_period(c.parameters.gravity, c.wavenumber, depth);
+      else
+        ref.problem("kind", "a standing wave needs free_surface.wavenumber > 0");
+    }
+  } else if (kind == "cylinder") {
+    double radius = 0;
+    const bool ok = all_passed({ref.require("depth", depth, Bounds::left_open(0, 1e6)),
+                            ref.require("radius", radius, Bounds::left_open(0, 1e6))});
+    if (!(c.speed > 0)) ref.problem("kind", "the cylinder's linear train needs free_surface.speed > 0");
+    if (ok && c.speed > 0 && has_window)
+      c.linear_amplitude = postprocess::cylinder_wave_amplitude(c.parameters.gravity, c.speed, radius, depth);
+  } else {
+    std::string data;
+    if (ref.require("data", data)) {
+      c.data_file = file.parent_path() / data;
+      if (!fs::is_regular_file(c.data_file))
+        ref.problem("data", "the data file " + c.data_file.string() + " does not exist or is not a file");
+    }
+    ref.read("data_unit", c.data_unit, Bounds::left_open(0, 1e3));
+  }
 }
 
 }  // namespace
 
+std::string case_id(const FreeSurfaceCase& c) {
+  std::ostringstream t;
+  t << std::hexfloat << grid::format_deck(c.spec);
+  const auto sides = [&t](const char* name, const std::vector<grid::SideRef>& refs) {
+    t << name;
+    for (const grid::SideRef& r : refs) t << ' ' << r.segment << ':' << static_cast<int>(r.side);
+    t << '\n';
+  };
+  sides("surface", c.flow.surface);
+  sides("body", c.flow.body.sides);
+  sides("wake", c.flow.body.cut);
+  t << "sharp " << c.flow.body.sharp_trailing_edge << " tolerance " << c.flow.generation.tolerance
+    << " max_iterations " << c.flow.generation.max_iterations << '\n';
+  const coupling::FreeSurfaceParameters& p = c.parameters;
+  t << "gravity " << p.gravity << " filter " << p.filter_every << ' ' << p.filter_points << " max_slope "
+    << p.max_slope << " hold_ends " << p.hold_ends_with_stream << '\n';
+  for (const coupling::DampingZone& b : p.beaches)
+    t << "beach " << b.start << ' ' << b.end << ' ' << b.strength << ' ' << b.potential_to_mean << '\n';
+  t << "speed " << c.speed << " ramp " << c.ramp << " amplitude " << c.amplitude << " wavenumber " << c.wavenumber
+    << " dt " << c.dt << " courant " << c.courant << " output_every " << c.output_every << " checkpoint_every "
+    << c.checkpoint_every << " chord " << c.chord << '\n';
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
+  for (const unsigned char ch : t.str()) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream id;
+  id << "fnv1a64-" << std::hex << std::setw(16) << std::setfill('0') << h;
+  return id.str();
+}
+
 bool is_free_surface_case(const fs::path& file) {
   if (file.extension() != ".toml") return false;
   try {
-    const toml::table t = toml::parse_file(file.string());
-    return t.contains("free_surface");
-  } catch (const toml::parse_error&) {
-    return false;
+    TomlDocument doc = TomlDocument::parse_file(file);
+    return doc.root().has("free_surface");
+  } catch (const InputError&) {
+    return false;  // not TOML: the steady reader reports it
   }
 }
 
 FreeSurfaceCase read_free_surface_case(const fs::path& file) {
-  toml::table t;
-  try {
-    t = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(file.string(), {file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
-                                     std::string(e.description())});
-  }
-  std::vector<std::string> problems;
+  TomlDocument doc = TomlDocument::parse_file(file);
+  TomlTable root = doc.root();
   FreeSurfaceCase c;
   c.file = file;
-  const toml::table* fsurf = t["free_surface"].as_table();
-  const toml::table* gt = t["grid"].as_table();
-  if (!gt) problems.push_back(file.string() + ": missing [grid] table (input, surface, body)");
-  if (!fsurf) problems.push_back(file.string() + ": missing [free_surface] table");
-  if (gt) {
-    const auto input = (*gt)["input"].value<std::string>();
-    if (!input) {
-      problems.push_back(where(file, gt) + ": [grid] needs input = \"<deck or grid .toml>\"");
-    } else {
-      try {
-        c.spec = read_grid_input(file.parent_path() / *input);
-      } catch (const InputError& e) {
-        for (const auto& p : e.problems()) problems.push_back(p);
-      } catch (const Error& e) {
-        problems.push_back(where(file, gt) + ": " + e.what());
-      }
-    }
-    c.flow.surface = sides_from(gt->get("surface"), "surface", file, problems);
-    c.flow.body.sides = sides_from(gt->get("body"), "body", file, problems);
-    c.flow.body.cut = sides_from(gt->get("wake"), "wake", file, problems);
-    c.flow.body.sharp_trailing_edge = (*gt)["sharp_trailing_edge"].value_or(!c.flow.body.cut.empty());
-    if (c.flow.surface.empty()) problems.push_back(where(file, gt) + ": [grid] surface lists no sides");
-    c.flow.generation.tolerance = (*gt)["tolerance"].value_or(1e-7);
-    c.flow.generation.max_iterations = static_cast<int>((*gt)["max_iterations"].value_or(int64_t{100}));
-  }
-  if (fsurf) {
-    c.parameters.gravity = (*fsurf)["gravity"].value_or(9.81);
-    c.speed = (*fsurf)["speed"].value_or(0.0);
-    c.ramp = (*fsurf)["ramp"].value_or(0.0);
-    c.amplitude = (*fsurf)["amplitude"].value_or(0.0);
-    c.wavenumber = (*fsurf)["wavenumber"].value_or(0.0);
-    c.end_time = (*fsurf)["end_time"].value_or(1.0);
-    c.dt = (*fsurf)["dt"].value_or(0.0);
-    c.courant = (*fsurf)["courant"].value_or(0.5);
-    c.output_every = static_cast<int>((*fsurf)["output_every"].value_or(int64_t{10}));
-    c.checkpoint_every = static_cast<int>((*fsurf)["checkpoint_every"].value_or(int64_t{100}));
-    c.parameters.filter_every = static_cast<int>((*fsurf)["filter_every"].value_or(int64_t{0}));
-    c.parameters.filter_points = static_cast<int>((*fsurf)["filter_points"].value_or(int64_t{5}));
-    if (c.parameters.filter_points != 5 && c.parameters.filter_points != 7)
-      problems.push_back(where(file, fsurf) + ": filter_points = " + std::to_string(c.parameters.filter_points) +
-                         ": the smoothing filter has 5 or 7 points");
-    c.parameters.max_slope = (*fsurf)["max_slope"].value_or(0.6);
-    if (const toml::table* body = t["body"].as_table()) {
-      c.chord = (*body)["chord"].value_or(1.0);
-      if (!(c.chord > 0)) problems.push_back(where(file, body) + ": [body] chord must be positive");
-    }
-    if (!(c.parameters.gravity > 0)) problems.push_back(where(file, fsurf) + ": gravity must be positive");
-    if (!(c.end_time > 0)) problems.push_back(where(file, fsurf) + ": end_time must be positive");
-    if (c.dt < 0) problems.push_back(where(file, fsurf) + ": dt = " + std::to_string(c.dt) + " must be >= 0");
-    if (c.output_every < 1 || c.checkpoint_every < 1)
-      problems.push_back(where(file, fsurf) + ": output_every and checkpoint_every must be >= 1");
-    if (const toml::array* beaches = t["beach"].as_array())
-      for (const toml::node& n : *beaches) {
-        const toml::table* b = n.as_table();
-        const auto s = b ? (*b)["start"].value<double>() : std::nullopt;
-        const auto e = b ? (*b)["end"].value<double>() : std::nullopt;
-        const auto k = b ? (*b)["strength"].value<double>() : std::nullopt;
-        if (!s || !e || !k || *s == *e || *k < 0) {
-          problems.push_back(where(file, &n) + ": [[beach]] needs start != end and strength >= 0 (1/s)");
-          continue;
-        }
-        const std::string to = (*b)["potential"].value_or(std::string("mean"));
-        if (to != "mean" && to != "zero") {
-          problems.push_back(where(file, &n) + ": [[beach]] potential = \"" + to + "\": use \"mean\" or \"zero\"");
-          continue;
-        }
-        c.parameters.beaches.push_back({*s, *e, *k, to == "mean"});
-      }
-    if (const toml::table* ref = t["reference"].as_table()) {
-      const std::string kind = (*ref)["kind"].value_or(std::string());
-      const auto depth = (*ref)["depth"].value<double>();
-      const toml::array* win = (*ref)["window"].as_array();
-      const auto radius = (*ref)["radius"].value<double>();
-      if (kind == "cylinder" && depth && radius && win && win->size() == 2 && c.speed > 0) {
-        c.linear_amplitude = postprocess::cylinder_wave_amplitude(c.parameters.gravity, c.speed, *radius, *depth);
-        c.window_begin = (*win)[0].value_or(0.0);
-        c.window_end = (*win)[1].value_or(0.0);
-      } else if (kind == "duncan" && (*ref)["data"].value<std::string>()) {
-        c.data_file = file.parent_path() / *(*ref)["data"].value<std::string>();
-        c.data_unit = (*ref)["data_unit"].value_or(0.01);
-        const toml::array* w = (*ref)["window"].as_array();
-        if (!w || w->size() != 2 || !(*w)[0].value<double>() || !(*w)[1].value<double>() ||
-            !(*(*w)[0].value<double>() < *(*w)[1].value<double>()))
-          problems.push_back(where(file, ref) + ": [reference] kind = \"duncan\" needs window = [x0, x1] (m, x0 < x1)");
-        else
-          c.window_begin = *(*w)[0].value<double>(), c.window_end = *(*w)[1].value<double>();
-        if (!fs::exists(c.data_file))
-          problems.push_back(where(file, ref) + ": [reference] data file " + c.data_file.string() + " does not exist");
-      } else if (kind == "standing_wave" && depth && c.wavenumber > 0) {
-        c.linear_period = postprocess::standing_wave_period(c.parameters.gravity, c.wavenumber, *depth);
-      } else {
-        problems.push_back(where(file, ref) + ": [reference] needs kind = \"standing_wave\" (depth, and a wavenumber) or "
-                                              "\"cylinder\" (radius, depth, window = [x0, x1], and a speed) or \"duncan\" (data = \"<file>\", "
-                                              "data_unit, window = [x0, x1])");
-      }
-    }
-  }
-  if (!problems.empty()) throw InputError(file.string(), std::move(problems));
+  if (auto gt = root.table("grid", true)) read_grid_table(*gt, file, doc, c);
+  if (auto ft = root.table("free_surface", true)) read_free_surface_table(*ft, c);
+  for (TomlTable b : root.tables("beach")) read_beach(b, c);
+  if (auto body = root.table("body")) body->read("chord", c.chord, Bounds::left_open(0, 1e6));
+  if (auto ref = root.table("reference")) read_reference(*ref, file, c);
+  doc.finish();
   c.parameters.speed = coupling::speed_history(c.speed, c.ramp);
   return c;
 }
@@ -208,10 +232,17 @@ class FreeSurfaceRun {
     setup();
     while (state_.step < n_steps_ && step()) {
       if (state_.step % c_.output_every == 0 || state_.step == n_steps_) output(state_);
-      if (state_.step % c_.checkpoint_every == 0) coupling::write_checkpoint(dir_ / "checkpoint.txt", state_);
+      if (state_.step % c_.checkpoint_every == 0) {
+        save_checkpoint();
+        // The run continues as a run resumed from this checkpoint would.
+        solver_.drop_factorisation();
+      }
       progress();
     }
     err_ << "\n";
+    // The checkpoint holds the records of the states before the current one: a run that
+    // continues from it records the current state with its first step.
+    if (checkpoint_step_ != state_.step) save_checkpoint();
     if (failure_.empty()) record(state_, rk_.flow_at(state_));
     return finish();
   }
@@ -223,10 +254,16 @@ class FreeSurfaceRun {
 
   void setup() {
     if (!resume_.empty()) {
-      state_ = coupling::read_checkpoint(resume_);
-      SEGWAVE_REQUIRE(state_.x == solver_.stations(),
-                      resume_ << ": the checkpoint's stations differ from this case's grid");
-      out_ << "resumed from " << resume_ << " at t = " << state_.time << " s, step " << state_.step << "\n";
+      resumed_ = coupling::read_checkpoint(resume_);
+      state_ = resumed_.state;
+      const std::string id = case_id(c_);
+      if (resumed_.case_id != id)
+        throw InputError(resume_, {resume_ + ":2: case " + (resumed_.case_id.empty() ? "-" : resumed_.case_id) +
+                                   ": the checkpoint belongs to another case (" + c_.file.string() + " with these "
+                                   "inputs is " + id + "); resume with the case file and --set values it was written by"});
+      if (state_.x != solver_.stations())
+        throw InputError(resume_, {resume_ + ": the checkpoint's " + std::to_string(state_.x.size()) +
+                                   " stations differ from this case's " + std::to_string(solver_.stations().size())});
     } else {
       state_.x = solver_.stations();
       for (double x : state_.x) {
@@ -235,24 +272,142 @@ class FreeSurfaceRun {
       }
     }
     dt_ = c_.dt > 0 ? c_.dt : coupling::stable_time_step(state_.x, c_.parameters.gravity, c_.speed, c_.courant);
-    n_steps_ = static_cast<long>(std::ceil((c_.end_time - 1e-12) / dt_));
+    const double steps = std::ceil((c_.end_time - 1e-12) / dt_);
+    if (!(dt_ > 0 && std::isfinite(dt_) && steps <= max_steps)) {
+      std::ostringstream m;
+      m << c_.file.string() << ": free_surface.end_time = " << c_.end_time << " s with dt = " << dt_ << " s is "
+        << steps << " steps (at most " << max_steps << "; a larger dt or courant, or a shorter end_time)";
+      throw InputError(c_.file.string(), {m.str()});
+    }
+    n_steps_ = static_cast<long>(steps);
+    if (!resume_.empty()) restore();
     first_step_ = state_.step;
     out_ << "stations " << state_.x.size() << ", grid points " << solver_.grid().linking().n_points() << ", dt "
          << dt_ << " s, " << n_steps_ << " steps to t = " << c_.end_time << " s\n";
 
     fs::create_directories(dir_);
-    const bool append = !resume_.empty();
-    const auto mode = append ? std::ios::app : std::ios::trunc;
-    surface_.open(dir_ / "free_surface.csv", mode);
-    history_.open(dir_ / "history.csv", mode);
-    forces_.open(dir_ / "forces.csv", mode);
-    if (!append) {
-      surface_ << "time,x,eta,phi_s\n";
-      history_ << "time,step,U,wave_height,energy,probe_eta\n";
-      forces_ << "time,step,U,circulation,lift,drag,lift_coefficient,drag_coefficient\n";
+    const bool append = !resume_.empty() && fs::exists(dir_ / "history.csv");
+    if (append) continue_files();
+    if (!resume_.empty() && !append) {  // an empty directory: its fields start at the resume
+      pvd_.clear();
+      output_step_.clear();
     }
-    for (std::ofstream* f : {&surface_, &history_, &forces_}) *f << std::setprecision(12);
-    if (!append) output(state_);
+    const auto mode = append ? std::ios::app : std::ios::trunc;
+    for (std::size_t k = 0; k < csv_names.size(); ++k) csv_[k].open(dir_ / csv_names[k], mode);
+    for (std::size_t k = 0; k < csv_names.size(); ++k)
+      if (!csv_[k]) throw Error("cannot write " + (dir_ / csv_names[k]).string() + ": " + std::strerror(errno));
+    if (!append) {
+      csv_[0] << "time,x,eta,phi_s\n";
+      csv_[1] << "time,step,U,wave_height,energy,probe_eta\n";
+      csv_[2] << "time,step,U,circulation,lift,drag,lift_coefficient,drag_coefficient\n";
+    }
+    for (std::ofstream& f : csv_) f << std::setprecision(12);
+    if (resume_.empty()) output(state_);
+  }
+
+  // A resumed run: the state is read; the checkpoint's grid, pressure history and records
+  // continue, after the checks that it is a possible state of this case.
+  void restore() {
+    const coupling::Checkpoint& cp = resumed_;
+    const long step = cp.state.step;
+    if (step > n_steps_) impossible("beyond this case's " + std::to_string(n_steps_) + " steps (end_time)");
+    if (std::abs(cp.state.time - static_cast<double>(step) * dt_) > 1e-9 * std::max(1.0, cp.state.time))
+      impossible("not step x dt = " + std::to_string(static_cast<double>(step) * dt_) + " s of this case");
+    auto series = [&](const char* name) -> const std::vector<double>& {  // throws if absent
+      const auto it = cp.series.find(name);
+      if (it == cp.series.end()) impossible(std::string("the checkpoint has no series '") + name + "'");
+      return it->second;
+    };
+    energy_ = series("energy");
+    probe_t_ = series("probe_time");
+    probe_eta_ = series("probe_eta");
+    const auto& ft = series("force_time");
+    const auto& fg = series("force_circulation");
+    const auto& fl = series("force_lift");
+    const auto& fd = series("force_drag");
+    const auto& pt = series("output_time");
+    const auto& ps = series("output_step");
+    csv_bytes_ = series("csv_bytes");
+    const auto n = static_cast<std::size_t>(step);
+    if (energy_.size() != n || probe_t_.size() != n || probe_eta_.size() != n || fg.size() != ft.size() ||
+        fl.size() != ft.size() || fd.size() != ft.size() || ft.size() > n || ps.size() != pt.size() ||
+        csv_bytes_.size() != csv_names.size())
+      impossible("its records do not match its step (one history sample per step)");
+    for (std::size_t k = 0; k < ft.size(); ++k) force_history_.push_back({ft[k], fg[k], fl[k], fd[k]});
+    for (std::size_t k = 0; k < pt.size(); ++k) {
+      if (!(ps[k] >= 0 && ps[k] <= static_cast<double>(step) && ps[k] == std::floor(ps[k])))
+        impossible("an output step " + std::to_string(ps[k]) + " after the checkpoint's");
+      output_step_.push_back(static_cast<long>(ps[k]));
+      pvd_.push_back({pt[k], "fields/grid_" + std::to_string(output_step_.back()) + ".vtm"});
+    }
+    for (double b : csv_bytes_)
+      if (!(b >= 0 && b == std::floor(b) && b < 9e15)) impossible("a CSV size " + std::to_string(b));
+    solver_.restore_grid(cp.grid, resume_);
+    pressure_.restore(cp.pressure);
+    out_ << "resumed from " << resume_ << " at t = " << state_.time << " s, step " << state_.step << "\n";
+  }
+
+  [[noreturn]] void impossible(const std::string& what) const {
+    throw InputError(resume_, {resume_ + ": step " + std::to_string(resumed_.state.step) + ", time " +
+                               std::to_string(resumed_.state.time) + " s: " + what});
+  }
+
+  // Resuming in the run's own directory: the CSV files are cut back to their sizes at the
+  // checkpoint (rows written after it, and a half-written line, go), and the temporaries
+  // of a killed write are removed.
+  void continue_files() {
+    for (std::size_t k = 0; k < csv_names.size(); ++k) {
+      const fs::path f = dir_ / csv_names[k];
+      const auto bytes = static_cast<std::uintmax_t>(csv_bytes_[k]);
+      std::error_code ec;
+      const std::uintmax_t size = fs::file_size(f, ec);
+      if (ec || size < bytes)
+        throw InputError(resume_, {resume_ + ": " + f.string() + " has " + (ec ? ec.message() : std::to_string(size) + " bytes") +
+                                   ", the checkpoint's run had written " + std::to_string(bytes) +
+                                   " (resume into the run's own directory or into an empty one)"});
+      if (size > bytes) fs::resize_file(f, bytes);
+    }
+    remove_temporaries(dir_);
+    if (fs::is_directory(dir_ / "fields")) remove_temporaries(dir_ / "fields");
+  }
+
+  // The checkpoint of the current state: the CSV files flushed and synced first (the
+  // checkpoint records their sizes), then the checkpoint itself, atomically.
+  void save_checkpoint() {
+    coupling::Checkpoint cp;
+    cp.case_id = case_id(c_);
+    cp.state = state_;
+    cp.grid = solver_.grid().coordinates();
+    cp.pressure = pressure_.history();
+    std::vector<double> bytes;
+    for (std::size_t k = 0; k < csv_names.size(); ++k) {
+      const fs::path f = dir_ / csv_names[k];
+      errno = 0;
+      csv_[k].flush();
+      if (!csv_[k].good())
+        throw Error("cannot write " + f.string() + ": " + (errno != 0 ? std::strerror(errno) : "write error"));
+      sync_file(f);
+      bytes.push_back(static_cast<double>(fs::file_size(f)));
+    }
+    cp.series["csv_bytes"] = bytes;
+    cp.series["energy"] = energy_;
+    cp.series["probe_time"] = probe_t_;
+    cp.series["probe_eta"] = probe_eta_;
+    const std::array<std::pair<const char*, double ForceSample::*>, 4> members{
+        {{"force_time", &ForceSample::time},
+         {"force_circulation", &ForceSample::circulation},
+         {"force_lift", &ForceSample::lift},
+         {"force_drag", &ForceSample::drag}}};
+    for (const auto& [name, member] : members) {
+      std::vector<double>& v = cp.series[name];
+      for (const ForceSample& f : force_history_) v.push_back(f.*member);
+    }
+    std::vector<double>& times = cp.series["output_time"];
+    for (const auto& e : pvd_) times.push_back(e.time);
+    std::vector<double>& steps = cp.series["output_step"];
+    for (long k : output_step_) steps.push_back(static_cast<double>(k));
+    coupling::write_checkpoint(dir_ / "checkpoint.txt", cp);
+    checkpoint_step_ = state_.step;
   }
 
   // One time step and the history line of the state it started from (its first stage
@@ -274,12 +429,12 @@ class FreeSurfaceRun {
     const auto [lo, hi] = std::minmax_element(st.eta.begin(), st.eta.end());
     const double U = c_.parameters.speed(st.time);
     energy_.push_back(coupling::wave_energy(st, f.w, c_.parameters.gravity));
-    history_ << st.time << ',' << st.step << ',' << U << ',' << (*hi - *lo) << ',' << energy_.back() << ','
+    csv_[1] << st.time << ',' << st.step << ',' << U << ',' << (*hi - *lo) << ',' << energy_.back() << ','
              << st.eta.front() << '\n';
     probe_t_.push_back(st.time);
     probe_eta_.push_back(st.eta.front());
     if (const auto F = pressure_.evaluate(st.time, f)) {
-      forces_ << st.time << ',' << st.step << ',' << U << ',' << f.circulation << ',' << F->lift << ',' << F->drag
+      csv_[2] << st.time << ',' << st.step << ',' << U << ',' << f.circulation << ',' << F->lift << ',' << F->drag
               << ',' << F->lift / q_ref_ << ',' << F->drag / q_ref_ << '\n';
       force_history_.push_back({st.time, f.circulation, F->lift, F->drag});
     }
@@ -288,13 +443,14 @@ class FreeSurfaceRun {
   // The profile and the fields (grid and phi of the last solve) of an output step.
   void output(const coupling::FreeSurfaceState& st) {
     for (std::size_t j = 0; j < st.x.size(); ++j)
-      surface_ << st.time << ',' << st.x[j] << ',' << st.eta[j] << ',' << st.phi_s[j] << '\n';
+      csv_[0] << st.time << ',' << st.x[j] << ',' << st.eta[j] << ',' << st.phi_s[j] << '\n';
     const std::string stem = "grid_" + std::to_string(st.step);
     const std::vector<double>& phi = solver_.potential().phi;
     postprocess::write_vtm(dir_ / "fields", stem,
                            segment_blocks(solver_.grid().linking(), solver_.grid().coordinates(), "phi",
                                           [&phi](int g) { return g >= 0 && !phi.empty() ? phi[g] : 0.0; }));
     pvd_.push_back({st.time, "fields/" + stem + ".vtm"});
+    output_step_.push_back(st.step);
   }
 
   // The progress line on standard error, at most once a second and at the end.
@@ -376,15 +532,16 @@ class FreeSurfaceRun {
 
   // Completes the outputs, writes the summary and the pictures; the exit status.
   int finish() {
-    coupling::write_checkpoint(dir_ / "checkpoint.txt", state_);
     postprocess::write_pvd(dir_ / "grid.pvd", pvd_);
-    surface_.close();  // complete before the plot script reads them
-    history_.close();
-    forces_.close();
-    SEGWAVE_REQUIRE(surface_.good() && history_.good() && forces_.good(),
-                    "error writing " << (dir_ / "free_surface.csv").string() << ", history.csv or forces.csv");
+    for (std::size_t k = 0; k < csv_names.size(); ++k) {
+      errno = 0;
+      csv_[k].close();  // complete before the plot script reads them
+      if (!csv_[k].good())
+        throw Error("cannot write " + (dir_ / csv_names[k]).string() + ": " +
+                    (errno != 0 ? std::strerror(errno) : "write error"));
+    }
     const double runtime = std::chrono::duration<double>(clock::now() - start_).count();
-    std::ofstream(dir_ / "summary.json") << summary(runtime).dump(2) << "\n";
+    write_file_atomically(dir_ / "summary.json", [&](std::ostream& f) { f << summary(runtime).dump(2) << "\n"; });
     plots();
     out_ << "wrote " << (dir_ / "summary.json").string()
          << ", free_surface.csv, history.csv, forces.csv, grid.pvd, checkpoint.txt\n";
@@ -426,11 +583,17 @@ class FreeSurfaceRun {
   coupling::FreeSurfaceIntegrator rk_;
   coupling::PressureForces pressure_;
   coupling::FreeSurfaceState state_;
+  static constexpr double max_steps = 1e9;
+  static constexpr std::array<const char*, 3> csv_names{"free_surface.csv", "history.csv", "forces.csv"};
   double dt_ = 0.0;
   long n_steps_ = 0, first_step_ = 0;
+  long checkpoint_step_ = -1;  ///< step of the last checkpoint written
   const double q_ref_;
-  std::ofstream surface_, history_, forces_;
+  std::array<std::ofstream, 3> csv_;  ///< free_surface.csv, history.csv, forces.csv
+  std::vector<double> csv_bytes_;    ///< their sizes at the checkpoint resumed from
+  coupling::Checkpoint resumed_;
   std::vector<postprocess::PvdEntry> pvd_;
+  std::vector<long> output_step_;  ///< the step of each pvd_ entry
   std::vector<ForceSample> force_history_;
   std::vector<double> probe_t_, probe_eta_, energy_;
   std::string failure_;
@@ -440,7 +603,16 @@ class FreeSurfaceRun {
 
 int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const std::string& resume,
                           std::ostream& out, std::ostream& err) {
-  return FreeSurfaceRun(c, dir, resume, out, err).run();
+  std::unique_ptr<FreeSurfaceRun> run;
+  try {
+    run = std::make_unique<FreeSurfaceRun>(c, dir, resume, out, err);
+  } catch (const InputError& e) {
+    // The surface, body and wake sides are the case file's: its name leads.
+    std::vector<std::string> problems;
+    for (const std::string& p : e.problems()) problems.push_back(c.file.string() + ": [grid]: " + p);
+    throw InputError(c.file.string(), std::move(problems));
+  }
+  return run->run();
 }
 
 }  // namespace segwave::app

@@ -46,7 +46,13 @@ struct FreeSurfaceCase {
 /// case file. Throws InputError listing every problem with file and line.
 FreeSurfaceCase read_free_surface_case(const std::filesystem::path& file);
 
-/// True if the TOML file has a [free_surface] table.
+/// Names the inputs of a case that its states depend on (the grid, the surface, body and
+/// wake sides, the generation options, every [free_surface], [[beach]] and [body] value but
+/// end_time): "fnv1a64-" and the 64-bit FNV-1a hash of their exact text. A checkpoint
+/// carries it; a run resumes only from a checkpoint of its own case (end_time may grow).
+std::string case_id(const FreeSurfaceCase& c);
+
+/// True if the TOML file has a [free_surface] table (false if it is not TOML).
 bool is_free_surface_case(const std::filesystem::path& file);
 
 /// Runs a case into out_dir (see docs/free_surface.md for the outputs). resume: a

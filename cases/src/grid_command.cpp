@@ -1,4 +1,5 @@
 // segwave grid: generate a segmented grid from a deck, a TOML case or a restart file.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -9,6 +10,7 @@
 #include "commands.hpp"
 #include "grid_input.hpp"
 #include "segment_blocks.hpp"
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/deck.hpp"
 #include "segwave/grid/elliptic.hpp"
@@ -140,13 +142,12 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
     f["segment"] = s + 1;
     j["segments"].push_back(f);
   }
-  std::ofstream(dir / "quality.json") << j.dump(2) << "\n";
-  {
-    std::ofstream conv(dir / "convergence.csv");
+  write_file_atomically(dir / "quality.json", [&](std::ostream& f) { f << j.dump(2) << "\n"; });
+  write_file_atomically(dir / "convergence.csv", [&](std::ostream& conv) {
     conv << "iteration,max_change,max_relative_change,factorised\n" << std::setprecision(6);
     for (const auto& r : res.history)
       conv << r.iteration << ',' << r.max_change << ',' << r.max_relative_change << ',' << r.refactorised << '\n';
-  }
+  });
   out << "wrote " << (dir / "grid.xyz").string() << ", " << (dir / "grid.vtm").string() << ", "
       << (dir / "quality.json").string() << ", " << (dir / "restart.sgw").string() << "\n";
   return 0;
@@ -168,12 +169,22 @@ Subcommand add_grid_command(CLI::App& parent) {
   sub->add_option("--out", opt->out, "output directory")->required();
   sub->add_option("--solver", opt->solver, "fast (sparse direct chord/Picard, default) or sor (INMESH point SOR)")
       ->check(CLI::IsMember({"fast", "sor"}));
+  // Ranges said as the program reads them (CLI11's own range text is for doubles).
+  const CLI::Validator tolerance(
+      [](std::string& v) {
+        double x = 0;
+        return CLI::detail::lexical_cast(v, x) && std::isfinite(x) && x > 0 && x <= 1
+                   ? std::string()
+                   : "'" + v + "': the tolerance must be a number in (0, 1]";
+      },
+      "(0, 1]");
   sub->add_option("--tolerance", opt->tolerance, "fast solver: converged when the max point change < this")
-      ->check(CLI::PositiveNumber);
+      ->check(tolerance);
   sub->add_option("--max-iterations", opt->max_iterations, "fast solver iteration limit (SOR uses MAX of card (1))")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   sub->add_flag("--no-control", opt->no_control, "ignore KSEG/KSID: Laplace generation (P = Q = 0)");
-  sub->add_option("--log-every", opt->log_every, "print the record every N iterations after the first 10");
+  sub->add_option("--log-every", opt->log_every, "print the record every N iterations after the first 10")
+      ->check(CLI::Range(1, 1000000));
   return {sub, [opt](std::ostream& out, std::ostream& err) { return run_grid(*opt, out, err); }};
 }
 

@@ -16,12 +16,6 @@ namespace {
 using grid::Point;
 using grid::Side;
 
-// True if every check passed; all are made (a braced list is evaluated in order, without
-// short-circuit), so that every problem is reported.
-bool all(std::initializer_list<bool> checks) {
-  return std::all_of(checks.begin(), checks.end(), [](bool ok) { return ok; });
-}
-
 std::string side_key(Side side) {
   std::string key(grid::side_name(side));
   for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -38,7 +32,7 @@ std::vector<Point> side_points(TomlTable& t, int np) {
   if (auto line = t.table("line")) {
     Point a, b;
     double ratio = 1.0;
-    const bool ok = all({line->require("from", a), line->require("to", b),
+    const bool ok = all_passed({line->require("from", a), line->require("to", b),
                          line->read("ratio", ratio, Bounds::positive()) || !line->has("ratio")});
     if (ok && np > 0 && given == 1) {
       std::vector<double> s(static_cast<std::size_t>(np), 0.0);
@@ -59,7 +53,7 @@ std::vector<Point> side_points(TomlTable& t, int np) {
   if (auto arc = t.table("arc")) {
     Point c;
     double r = 0, a0 = 0, a1 = 0;
-    const bool ok = all({arc->require("center", c), arc->require("radius", r, Bounds::positive()),
+    const bool ok = all_passed({arc->require("center", c), arc->require("radius", r, Bounds::positive()),
                          arc->require("start", a0), arc->require("end", a1)});  // degrees
     if (ok && given == 1)
       for (int k = 0; k < np; ++k) {
@@ -100,7 +94,7 @@ grid::GridSpec read_spec(TomlDocument& doc) {
     seg.number = static_cast<int>(s) + 1;
     seg.line = st.line();
     // The size first: IL and JL are the lengths of the side data made below.
-    bool sized = all({st.require("il", seg.il, IntBounds::at_least(3)), st.require("jl", seg.jl, IntBounds::at_least(3))});
+    bool sized = all_passed({st.require("il", seg.il, IntBounds::at_least(3)), st.require("jl", seg.jl, IntBounds::at_least(3))});
     if (sized)
       if (const std::string m = grid::segment_size_problem(seg.il, seg.jl, memory.bytes, memory.source); !m.empty()) {
         st.problem("il", m);

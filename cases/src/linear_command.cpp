@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/linear/panel_solver.hpp"
 #include "segwave/postprocess/richardson.hpp"
@@ -60,6 +63,8 @@ std::string name_of(const std::vector<std::pair<std::string, E>>& names, E value
   return "?";
 }
 
+std::string number(double v);
+
 // Strict reading: every problem (file:line: table.key: what) collected before failing.
 class CaseReader {
  public:
@@ -101,11 +106,15 @@ class CaseReader {
       return std::nullopt;
     }
     if constexpr (std::is_same_v<T, double>) {
-      if (n->is_integer() || n->is_floating_point()) return n->value<double>();
-      problem(n, table_name + "." + key + ": expected a number");
+      const std::optional<double> v = n->is_integer() || n->is_floating_point() ? n->value<double>() : std::nullopt;
+      if (v && std::isfinite(*v)) return v;
+      problem(n, table_name + "." + key + (v ? ": " + number(*v) + " (need a finite number)" : ": expected a number"));
     } else if constexpr (std::is_same_v<T, int>) {
-      if (n->is_integer()) return static_cast<int>(*n->value<int64_t>());
-      problem(n, table_name + "." + key + ": expected an integer");
+      const std::int64_t v = n->is_integer() ? *n->value<std::int64_t>() : 0;
+      if (n->is_integer() && v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max())
+        return static_cast<int>(v);
+      problem(n, table_name + "." + key +
+                     (n->is_integer() ? ": " + std::to_string(v) + " (does not fit an int)" : ": expected an integer"));
     } else {
       if (n->is_string()) return *n->value<std::string>();
       problem(n, table_name + "." + key + ": expected a string");
@@ -355,24 +364,27 @@ int run_linear(const LinearOptions& opt, std::ostream& out) {
   const fs::path dir(opt.out);
   fs::create_directories(dir);
   {
-    std::ofstream f(dir / "summary.json");
+    AtomicFile file(dir / "summary.json");
+    std::ostream& f = file.stream();
     f << j.dump(2) << "\n";
-    SEGWAVE_REQUIRE(f.good(), "error writing " << (dir / "summary.json").string());
+    file.commit();
   }
   {
-    std::ofstream f(dir / "body.csv");
+    AtomicFile file(dir / "body.csv");
+    std::ostream& f = file.stream();
     f << "x,y,s,vt,cp\n" << std::setprecision(12);
     const auto& sf = fine.surface;
     for (std::size_t k = 0; k < sf.midpoints.size(); ++k)
       f << sf.midpoints[k].x << ',' << sf.midpoints[k].y << ',' << sf.arclength[k] << ',' << sf.tangential_velocity[k]
         << ',' << sf.cp[k] << '\n';
-    SEGWAVE_REQUIRE(f.good(), "error writing " << (dir / "body.csv").string());
+    file.commit();
   }
   if (!xs.empty()) {
-    std::ofstream f(dir / "eta.csv");
+    AtomicFile file(dir / "eta.csv");
+    std::ostream& f = file.stream();
     f << "x,eta,eta_train\n" << std::setprecision(12);
     for (std::size_t k = 0; k < xs.size(); ++k) f << xs[k] << ',' << eta[k] << ',' << linear::train_elevation(fine, xs[k]) << '\n';
-    SEGWAVE_REQUIRE(f.good(), "error writing " << (dir / "eta.csv").string());
+    file.commit();
   }
   out << std::setprecision(6) << "panels " << counts[0] << ", " << counts[1] << ", " << counts[2] << " ("
       << name_of(method_names, c.method) << "): lift coefficient " << fine.lift_coefficient << " (Kutta-Joukowski "

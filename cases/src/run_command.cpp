@@ -15,10 +15,11 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "grid_input.hpp"
 #include "segment_blocks.hpp"
+#include "toml_input.hpp"
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/flow/steady.hpp"
 #include "segwave/grid/coordinates.hpp"
 #include "segwave/grid/curve.hpp"
@@ -78,226 +79,112 @@ struct FlowCase {
   double circulation = 0.0;
 };
 
-struct Reader {
-  std::string source;
-  std::vector<std::string> problems;
-  void add(const toml::node* n, const std::string& msg) {
-    std::ostringstream m;
-    m << source;
-    if (n && n->source().begin.line > 0) m << ":" << n->source().begin.line;
-    m << ": " << msg;
-    problems.push_back(m.str());
-  }
-  template <class T>
-  void get(const toml::table& t, const char* key, T& value, const std::string& where) {
-    const toml::node* n = t.get(key);
-    if (!n) return;
-    if constexpr (std::is_same_v<T, double>) {
-      if (auto v = n->value<double>()) value = *v;
-      else add(n, where + "." + key + ": expected a number");
-    } else if constexpr (std::is_same_v<T, int>) {
-      if (auto v = n->value<int64_t>()) value = static_cast<int>(*v);
-      else add(n, where + "." + key + ": expected an integer");
-    } else if constexpr (std::is_same_v<T, bool>) {
-      if (auto v = n->value<bool>()) value = *v;
-      else add(n, where + "." + key + ": expected true or false");
-    } else {
-      if (auto v = n->value<std::string>()) value = *v;
-      else add(n, where + "." + key + ": expected a string");
-    }
-  }
-  void unknown_keys(const toml::table& t, const std::vector<std::string>& known, const std::string& where) {
-    for (const auto& [k, v] : t)
-      if (std::find(known.begin(), known.end(), std::string(k.str())) == known.end())
-        add(&v, where + ": unknown keyword '" + std::string(k.str()) + "'");
-  }
-};
-
-std::optional<Side> side_named(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(c));
-  for (Side side : grid::all_sides) {
-    std::string n(grid::side_name(side));
-    for (char& c : n) c = static_cast<char>(std::tolower(c));
-    if (n == s) return side;
-  }
-  return std::nullopt;
+// [body] of a general grid: the first body side and its continuations.
+void read_general_body(TomlTable& t, FlowCase& c) {
+  int segment = 1;
+  t.read("segment", segment, IntBounds::at_least(1));
+  c.body = {segment - 1, Side::South};
+  t.read("side", c.body.side);
+  t.read("continue", c.body_more);
+  t.read("chord", c.chord, Bounds::left_open(0, 1e6));
+  t.read("sharp_trailing_edge", c.sharp);
 }
 
-// [[segment, "side"], ...], segments numbered from 1 in the file.
-std::vector<grid::SideRef> side_list(const toml::node* n, const std::string& where, Reader& r) {
-  std::vector<grid::SideRef> out;
-  const toml::array* a = n ? n->as_array() : nullptr;
-  if (!a) {
-    if (n) r.add(n, where + ": expected a list of [segment, \"side\"] pairs");
-    return out;
-  }
-  for (const auto& e : *a) {
-    const toml::array* pair = e.as_array();
-    std::optional<Side> side;
-    if (pair && pair->size() == 2 && (*pair)[0].value<int64_t>() && (*pair)[1].value<std::string>())
-      side = side_named(*(*pair)[1].value<std::string>());
-    if (!side) {
-      r.add(&e, where + ": expected [segment, \"side\"]");
-      continue;
-    }
-    out.push_back({static_cast<int>(*(*pair)[0].value<int64_t>()) - 1, *side});
-  }
-  return out;
+// [body] of the O-grid: the section and its points.
+void read_section(TomlTable& t, FlowCase& c) {
+  t.read("section", c.section, {"naca", "joukowski", "karman_trefftz", "circle"});
+  t.read("digits", c.digits);
+  if (t.read("sharp_trailing_edge", c.sharp) && c.section == "naca" && !c.sharp)
+    t.problem("sharp_trailing_edge", "an O-grid with a Kutta condition needs a closed (sharp) section");
+  t.read("chord", c.chord, Bounds::left_open(0, 1e6));
+  t.read("alpha_deg", c.alpha_deg, Bounds::open(-90, 90));
+  t.read("eps", c.eps, Bounds::closed(-1e3, 1e3));
+  t.read("delta", c.delta, Bounds::closed(-1e3, 1e3));
+  t.read("tau_deg", c.tau_deg, Bounds::right_open(0, 180));
+  t.read("radius", c.radius, Bounds::left_open(0, 1e6));
+  t.read("points", c.points, IntBounds::closed(16, 1 << 20));
+}
+
+void read_boundary(TomlTable& t, bool general, FlowCase& c) {
+  BoundaryEntry e;
+  e.line = t.line();
+  int segment = 1;
+  std::string condition;
+  t.read("segment", segment, IntBounds::at_least(1));
+  const bool has_side = t.require("side", e.side.side);
+  t.require("condition", condition, {"body", "wall", "flux", "potential", "vortex"});
+  t.read("value", e.bc.value, Bounds::any());
+  e.side.segment = segment - 1;
+  if (!general && segment != 1) t.problem("segment", "the O-grid has one segment (1)");
+  if (!general && has_side && e.side.side != Side::South && e.side.side != Side::North)
+    t.problem("side", "the O-grid's fixed sides are south and north");
+  if (!has_side) return;
+  // A side that was read counts as given, also when its condition is wrong (reported).
+  using Kind = flow::SideCondition::Kind;
+  e.bc.kind = condition == "body" ? Kind::Body
+              : condition == "wall" ? Kind::Wall
+              : condition == "flux" ? Kind::Flux
+              : condition == "potential" ? Kind::Potential
+                                         : Kind::Vortex;
+  for (const auto& o : c.boundaries)
+    if (o.side == e.side)
+      t.problem("side", "segment " + std::to_string(segment) + " side " + std::string(grid::side_name(e.side.side)) +
+                            " is given twice (also line " + std::to_string(o.line) + ")");
+  c.boundaries.push_back(e);
+}
+
+void read_wake(TomlTable& t, bool general, FlowCase& c) {
+  int segment = 1;
+  t.read("segment", segment, IntBounds::at_least(1));
+  c.cut = {segment - 1, Side::East};
+  const bool side_ok = t.read("side", c.cut.side) || !t.has("side");
+  t.read("kutta", c.kutta);
+  t.read("circulation", c.circulation, Bounds::closed(-1e6, 1e6));
+  c.vortex_centre_given = t.read("vortex_centre", c.vortex_centre, Bounds::closed(-1e6, 1e6));
+  if (t.read("continue", c.cut_more) && !general && !c.cut_more.empty())
+    t.problem("continue", "only with a [grid] file");
+  if (!side_ok) return;
+  if (!general && (segment != 1 || (c.cut.side != Side::East && c.cut.side != Side::West)))
+    t.problem("the cut of the O-grid is the matched connection segment 1, side east (or west)");
+  else
+    c.has_cut = true;
+  if (c.kutta && !c.has_body) t.problem("kutta", "the Kutta condition needs a [body]");
 }
 
 FlowCase read_case(const fs::path& file) {
-  Reader r{file.string(), {}};
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(file.string(), {file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
-                                     std::string(e.description())});
-  }
+  TomlDocument doc = TomlDocument::parse_file(file);
+  TomlTable root = doc.root();
   FlowCase c;
-  r.unknown_keys(root, {"stream", "body", "grid", "boundary", "wake"}, "case");
-  if (auto* t = root["stream"].as_table()) {
-    r.unknown_keys(*t, {"speed"}, "[stream]");
-    r.get(*t, "speed", c.U, "stream");
-    if (c.U == 0.0) r.add(t->get("speed"), "stream.speed: must not be 0");
+  if (auto t = root.table("stream"))
+    if (t->read("speed", c.U, Bounds::closed(-1e3, 1e3)) && c.U == 0.0) t->problem("speed", "must not be 0");
+  auto grid_t = root.table("grid");
+  const bool general = grid_t && grid_t->has("file");
+  if (grid_t && general) {
+    std::string grid_file;
+    if (grid_t->read("file", grid_file)) c.grid_file = (file.parent_path() / grid_file).string();
+  } else if (grid_t) {
+    grid_t->read("far_radius", c.far_radius, Bounds::left_open(1, 1e6));
+    grid_t->read("radial_points", c.radial_points, IntBounds::closed(5, 1 << 20));
+    grid_t->read("generated_ratio", c.generated_ratio, Bounds::left_open(0, 1e3));
   }
-  const toml::table* grid_t = root["grid"].as_table();
-  const bool general = grid_t && grid_t->contains("file");
-  if (grid_t) {
-    if (general) {
-      r.unknown_keys(*grid_t, {"file"}, "[grid] (with file)");
-      r.get(*grid_t, "file", c.grid_file, "grid");
-      c.grid_file = (file.parent_path() / c.grid_file).string();
-    } else {
-      r.unknown_keys(*grid_t, {"far_radius", "radial_points", "generated_ratio"}, "[grid]");
-      r.get(*grid_t, "far_radius", c.far_radius, "grid");
-      r.get(*grid_t, "radial_points", c.radial_points, "grid");
-      r.get(*grid_t, "generated_ratio", c.generated_ratio, "grid");
-      if (c.radial_points < 5) r.add(grid_t->get("radial_points"), "grid.radial_points: need >= 5");
-      if (!(c.far_radius > 1.0)) r.add(grid_t->get("far_radius"), "grid.far_radius: need > 1 (chords)");
-    }
-  }
-  if (auto* t = root["body"].as_table()) {
-    if (general) {
-      r.unknown_keys(*t, {"segment", "side", "chord", "sharp_trailing_edge", "continue"}, "[body] (general grid)");
-      c.body_more = side_list(t->get("continue"), "body.continue", r);
-      std::string side_s = "south";
-      int segment = 1;
-      r.get(*t, "segment", segment, "body");
-      c.body.segment = segment - 1;
-      r.get(*t, "side", side_s, "body");
-      r.get(*t, "chord", c.chord, "body");
-      r.get(*t, "sharp_trailing_edge", c.sharp, "body");
-      if (auto side = side_named(side_s)) c.body.side = *side;
-      else r.add(t->get("side"), "body.side: '" + side_s + "' (east, north, west or south)");
-    } else {
-      r.unknown_keys(*t, {"section", "digits", "sharp_trailing_edge", "chord", "alpha_deg", "eps", "delta", "tau_deg",
-                          "radius", "points"},
-                     "[body]");
-      r.get(*t, "section", c.section, "body");
-      r.get(*t, "digits", c.digits, "body");
-      r.get(*t, "sharp_trailing_edge", c.sharp, "body");
-      r.get(*t, "chord", c.chord, "body");
-      r.get(*t, "alpha_deg", c.alpha_deg, "body");
-      r.get(*t, "eps", c.eps, "body");
-      r.get(*t, "delta", c.delta, "body");
-      r.get(*t, "tau_deg", c.tau_deg, "body");
-      r.get(*t, "radius", c.radius, "body");
-      r.get(*t, "points", c.points, "body");
-      if (c.section != "naca" && c.section != "joukowski" && c.section != "karman_trefftz" && c.section != "circle")
-        r.add(t->get("section"), "body.section: '" + c.section + "' (use naca, joukowski, karman_trefftz or circle)");
-      if (c.points < 16) r.add(t->get("points"), "body.points: " + std::to_string(c.points) + " (need >= 16)");
-      if (c.section == "naca" && !c.sharp)
-        r.add(t->get("sharp_trailing_edge"), "body.sharp_trailing_edge: an O-grid with a Kutta condition needs a "
-                                             "closed (sharp) section");
-    }
-    if (!(c.chord > 0)) r.add(t->get("chord"), "body.chord: need > 0");
+  if (auto t = root.table("body", !general)) {
+    if (general) read_general_body(*t, c);
+    else read_section(*t, c);
   } else if (general) {
     c.has_body = false;
-  } else {
-    r.add(nullptr, "missing [body]");
   }
-  if (auto* arr = root["boundary"].as_array()) {
-    for (auto& node : *arr) {
-      auto* t = node.as_table();
-      if (!t) {
-        r.add(&node, "[[boundary]]: expected a table");
-        continue;
-      }
-      r.unknown_keys(*t, {"segment", "side", "condition", "value"}, "[[boundary]]");
-      BoundaryEntry e;
-      e.line = static_cast<int>(t->source().begin.line);
-      std::string side_s, cond;
-      int segment = 1;
-      r.get(*t, "segment", segment, "boundary");
-      e.side.segment = segment - 1;
-      r.get(*t, "side", side_s, "boundary");
-      r.get(*t, "condition", cond, "boundary");
-      r.get(*t, "value", e.bc.value, "boundary");
-      const auto side = side_named(side_s);
-      if (!general && segment != 1) r.add(t->get("segment"), "boundary.segment: the O-grid has one segment (1)");
-      if (!side || (!general && *side != Side::South && *side != Side::North)) {
-        r.add(t->get("side"), "boundary.side: '" + side_s +
-                                  (general ? "' (east, north, west or south)"
-                                           : "' (the O-grid's fixed sides are south and north)"));
-        continue;
-      }
-      e.side.side = *side;
-      if (cond == "body") e.bc.kind = flow::SideCondition::Kind::Body;
-      else if (cond == "wall") e.bc.kind = flow::SideCondition::Kind::Wall;
-      else if (cond == "flux") e.bc.kind = flow::SideCondition::Kind::Flux;
-      else if (cond == "potential") e.bc.kind = flow::SideCondition::Kind::Potential;
-      else if (cond == "vortex") e.bc.kind = flow::SideCondition::Kind::Vortex;
-      else {
-        r.add(t->get("condition"), "boundary.condition: '" + cond + "' (use body, wall, flux, potential or vortex)");
-        continue;
-      }
-      for (const auto& o : c.boundaries)
-        if (o.side == e.side)
-          r.add(t, "boundary: segment " + std::to_string(segment) + " side " + std::string(grid::side_name(e.side.side)) +
-                       " is given twice (also line " + std::to_string(o.line) + ")");
-      c.boundaries.push_back(e);
-    }
-  }
+  for (TomlTable t : root.tables("boundary")) read_boundary(t, general, c);
   if (!general)
     for (Side s : {Side::South, Side::North}) {
       bool given = false;
       for (const auto& e : c.boundaries) given |= e.side.side == s;
       if (!given)
-        r.add(nullptr, "no [[boundary]] for segment 1 side " + std::string(grid::side_name(s)) +
-                           " (every fixed side needs an explicit condition)");
+        root.problem("no [[boundary]] for segment 1 side " + std::string(grid::side_name(s)) +
+                     " (every fixed side needs an explicit condition)");
     }
-  if (auto* t = root["wake"].as_table()) {
-    r.unknown_keys(*t, {"segment", "side", "kutta", "circulation", "vortex_centre", "continue"}, "[wake]");
-    c.cut_more = side_list(t->get("continue"), "wake.continue", r);
-    if (!general && !c.cut_more.empty()) r.add(t->get("continue"), "wake.continue: only with a [grid] file");
-    std::string side_s = "east";
-    int segment = 1;
-    r.get(*t, "segment", segment, "wake");
-    c.cut.segment = segment - 1;
-    r.get(*t, "side", side_s, "wake");
-    r.get(*t, "kutta", c.kutta, "wake");
-    r.get(*t, "circulation", c.circulation, "wake");
-    if (const toml::array* v = (*t)["vortex_centre"].as_array()) {
-      if (v->size() == 2 && (*v)[0].value<double>() && (*v)[1].value<double>()) {
-        c.vortex_centre = {*(*v)[0].value<double>(), *(*v)[1].value<double>()};
-        c.vortex_centre_given = true;
-      } else {
-        r.add(t->get("vortex_centre"), "wake.vortex_centre: expected [x, y]");
-      }
-    }
-    const auto side = side_named(side_s);
-    if (!side)
-      r.add(t->get("side"), "wake.side: '" + side_s + "' (east, north, west or south)");
-    else if (!general && (segment != 1 || (*side != Side::East && *side != Side::West)))
-      r.add(t, "wake: the cut of the O-grid is the matched connection segment 1, side east (or west)");
-    else
-      c.has_cut = true, c.cut.side = *side;
-    if (c.kutta && !c.has_body) r.add(t->get("kutta"), "wake.kutta: the Kutta condition needs a [body]");
-  } else {
-    c.kutta = false;
-  }
-  if (!r.problems.empty()) throw InputError(file.string(), r.problems);
+  if (auto t = root.table("wake")) read_wake(*t, general, c);
+  else c.kutta = false;
+  doc.finish();
   return c;
 }
 
@@ -482,15 +369,16 @@ class SteadyRun {
   void output() {
     const fs::path dir(opt_.out);
     fs::create_directories(dir);
-    std::ofstream(dir / "summary.json") << summary().dump(2) << "\n";
+    write_file_atomically(dir / "summary.json", [&](std::ostream& f) { f << summary().dump(2) << "\n"; });
     const flow::SteadyResult& r = result_;
     if (c_.has_body) {
-      std::ofstream csv(dir / "surface.csv");
+      AtomicFile file(dir / "surface.csv");
+      std::ostream& csv = file.stream();
       csv << "x,y,s,cp,vt\n" << std::setprecision(10);
       for (std::size_t k = 0; k < r.surface.points.size(); ++k)
         csv << r.surface.x[k] << ',' << r.surface.y[k] << ',' << r.surface.s[k] << ',' << r.surface.cp[k] << ','
             << r.surface.vt[k] << '\n';
-      SEGWAVE_REQUIRE(csv.good(), "error writing " << (dir / "surface.csv").string());
+      file.commit();
     }
     if (!opt_.no_vtk) postprocess::write_vtm(dir, "flow", field_blocks());
     out_ << "wrote " << (dir / "summary.json").string() << (c_.has_body ? ", " + (dir / "surface.csv").string() : "")
@@ -557,6 +445,9 @@ Subcommand add_run_command(CLI::App& parent) {
             // Cases with a [free_surface] table are time-dependent (docs/free_surface.md).
             if (is_free_surface_case(opt->input))
               return run_free_surface_case(read_free_surface_case(opt->input), opt->out, opt->resume, out, err);
+            if (!opt->resume.empty())
+              throw InputError(opt->input, {opt->input + ": --resume " + opt->resume +
+                                            ": a steady case (no [free_surface] table) has no checkpoint to continue from"});
             (void)err;
             return SteadyRun(*opt, out).run();
           }};

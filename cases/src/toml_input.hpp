@@ -98,6 +98,15 @@ struct IntBounds {
 /// problems ("source:line: ..."); empty if toml++ may parse the text.
 std::vector<std::string> check_toml_text(std::string_view text, const std::string& source);
 
+/// True if every check passed. Use it with getters so that all of them run (a braced list
+/// is evaluated in order, without short-circuit) and every problem is reported:
+/// all_passed({t.require("from", a), t.require("to", b)}).
+inline bool all_passed(std::initializer_list<bool> checks) {
+  for (bool ok : checks)
+    if (!ok) return false;
+  return true;
+}
+
 class TomlDocument;
 
 /// One table of a TomlDocument (a [table], an element of [[tables]] or an inline table).

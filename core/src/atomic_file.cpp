@@ -136,4 +136,32 @@ void write_file_atomically(const std::filesystem::path& target, const std::funct
   file.commit();
 }
 
+int remove_temporaries(const std::filesystem::path& dir) {
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    // ".<target>.tmp-<pid>-<counter>", as temporary_name() makes them
+    const std::size_t tmp = name.rfind(".tmp-");
+    if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos || tmp == 0) continue;
+    const std::string tail = name.substr(tmp + 5);
+    const std::size_t dash = tail.find('-');
+    const auto digits = [](const std::string& t) {
+      return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (dash == std::string::npos || !digits(tail.substr(0, dash)) || !digits(tail.substr(dash + 1))) continue;
+    std::error_code remove_error;
+    if (entry.is_regular_file(remove_error) && std::filesystem::remove(entry.path(), remove_error)) ++removed;
+  }
+  return removed;
+}
+
+void sync_file(const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error("cannot sync " + file.string() + ": " + reason(errno));
+  const int error = ::fsync(fd) != 0 ? errno : 0;
+  ::close(fd);
+  if (error != 0) throw Error("cannot sync " + file.string() + ": " + reason(error));
+}
+
 }  // namespace segwave

@@ -1,6 +1,7 @@
 #include "segwave/coupling/moving_grid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <sstream>
 
@@ -71,6 +72,23 @@ grid::GenerationResult MovingGrid::regenerate(const std::vector<double>& eta) {
   }
   xy_ = std::move(trial);
   return r;
+}
+
+void MovingGrid::restore(const grid::Coordinates& xy, const std::string& source) {
+  const std::size_t n = xy_.x.size();
+  if (xy.x.size() != n || xy.y.size() != n)
+    throw InputError(source, {source + ": the recorded grid has " + std::to_string(xy.x.size()) + " points, this case's " +
+                              std::to_string(n)});
+  for (std::size_t g = 0; g < n; ++g)
+    if (!std::isfinite(xy.x[g]) || !std::isfinite(xy.y[g]))
+      throw InputError(source, {source + ": the recorded grid has a non-finite point (" + std::to_string(g) + ")"});
+  for (std::size_t k = 0; k < ids_.size(); ++k)
+    if (xy.x[ids_[k]] != x_[k])
+      throw InputError(source, {source + ": the recorded grid's surface points are not this case's stations"});
+  if (grid::has_folded_cell(linking_, xy, orientation_))
+    throw InputError(source, {source + ": the recorded grid folds"});
+  xy_ = xy;
+  drop_factorisation();
 }
 
 }  // namespace segwave::coupling

@@ -158,6 +158,10 @@ struct EllipticGenerator::Factor {
 
 EllipticGenerator::EllipticGenerator(const Linking& linking) : linking_(&linking) { build_pattern(); }
 EllipticGenerator::~EllipticGenerator() = default;
+
+void EllipticGenerator::drop_factorisation() {
+  if (factor_ && factor_->numeric) umfpack_di_free_numeric(&factor_->numeric);
+}
 EllipticGenerator::EllipticGenerator(EllipticGenerator&&) noexcept = default;
 EllipticGenerator& EllipticGenerator::operator=(EllipticGenerator&&) noexcept = default;
 

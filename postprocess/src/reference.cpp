@@ -1,5 +1,6 @@
 // Reference figures of the free-surface cases: linear dispersion, linear theory behind a
 // cylinder, the energy flux of a train, Duncan's measured profile.
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/postprocess/reference.hpp"
 
 #include <cmath>
@@ -106,9 +107,10 @@ nlohmann::json duncan_summary(const Profile& profile, const Profile& w, const st
     j["rms_difference"] = cmp.rms_difference;
     j["max_difference"] = cmp.max_difference;
     j["compared_points"] = cmp.n_points;
-    std::ofstream f(dir / "duncan_profile.csv");
-    f << "x_shifted,eta\n" << std::setprecision(10);
-    for (std::size_t a = 0; a < profile.x.size(); ++a) f << profile.x[a] + cmp.shift << ',' << profile.eta[a] << '\n';
+    write_file_atomically(dir / "duncan_profile.csv", [&](std::ostream& f) {
+      f << "x_shifted,eta\n" << std::setprecision(10);
+      for (std::size_t a = 0; a < profile.x.size(); ++a) f << profile.x[a] + cmp.shift << ',' << profile.eta[a] << '\n';
+    });
   } catch (const Error& e) {
     j["error"] = std::string("no comparison: ") + e.what();
   }

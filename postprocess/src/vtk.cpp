@@ -1,16 +1,17 @@
 #include "segwave/postprocess/vtk.hpp"
 
-#include <fstream>
 #include <iomanip>
 
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::postprocess {
 namespace {
 
-std::ofstream open_for_writing(const std::filesystem::path& file) {
-  std::ofstream out(file);
-  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
+// Every VTK file is written atomically: complete, or the previous one (a killed run
+// leaves no half-written field).
+std::ostream& begin(AtomicFile& file) {
+  std::ostream& out = file.stream();
   out << std::setprecision(16);
   return out;
 }
@@ -19,7 +20,8 @@ void write_vts(const std::filesystem::path& file, const StructuredBlock& b) {
   const std::size_t n = static_cast<std::size_t>(b.ni) * static_cast<std::size_t>(b.nj);
   SEGWAVE_REQUIRE(b.x.size() == n && b.y.size() == n && (b.z.empty() || b.z.size() == n),
                   "block " << b.name << ": coordinate arrays do not have " << n << " points");
-  auto out = open_for_writing(file);
+  AtomicFile f(file);
+  std::ostream& out = begin(f);
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"StructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "  <StructuredGrid WholeExtent=\"0 " << b.ni - 1 << " 0 " << b.nj - 1 << " 0 0\">\n"
@@ -43,7 +45,7 @@ void write_vts(const std::filesystem::path& file, const StructuredBlock& b) {
       << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t k = 0; k < n; ++k) out << b.x[k] << ' ' << b.y[k] << ' ' << (b.z.empty() ? 0.0 : b.z[k]) << '\n';
   out << "        </DataArray>\n      </Points>\n    </Piece>\n  </StructuredGrid>\n</VTKFile>\n";
-  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+  f.commit();
 }
 
 }  // namespace
@@ -51,7 +53,8 @@ void write_vts(const std::filesystem::path& file, const StructuredBlock& b) {
 void write_vtm(const std::filesystem::path& dir, const std::string& stem,
                const std::vector<StructuredBlock>& blocks) {
   std::filesystem::create_directories(dir);
-  auto out = open_for_writing(dir / (stem + ".vtm"));
+  AtomicFile f(dir / (stem + ".vtm"));
+  std::ostream& out = begin(f);
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       << "  <vtkMultiBlockDataSet>\n";
@@ -61,17 +64,18 @@ void write_vtm(const std::filesystem::path& dir, const std::string& stem,
     out << "    <DataSet index=\"" << k << "\" name=\"" << blocks[k].name << "\" file=\"" << name << "\"/>\n";
   }
   out << "  </vtkMultiBlockDataSet>\n</VTKFile>\n";
-  SEGWAVE_REQUIRE(out.good(), "error writing " << (dir / (stem + ".vtm")).string());
+  f.commit();
 }
 
 void write_pvd(const std::filesystem::path& file, const std::vector<PvdEntry>& entries) {
-  auto out = open_for_writing(file);
+  AtomicFile f(file);
+  std::ostream& out = begin(f);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
   for (const auto& e : entries)
     out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
-  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+  f.commit();
 }
 
 }  // namespace segwave::postprocess

@@ -73,4 +73,13 @@ class AtomicFile {
 void write_file_atomically(const std::filesystem::path& target, const std::function<void(std::ostream&)>& write,
                            Durability durability = Durability::Atomic);
 
+/// Removes the temporaries that AtomicFile objects of a killed process left in `dir` (not
+/// its subdirectories); returns how many. For a run that resumes in its output directory.
+int remove_temporaries(const std::filesystem::path& dir);
+
+/// fsync of an existing file written by other means (a stream that was flushed), so that
+/// it is on disk before a checkpoint that refers to its size. Throws segwave::Error with
+/// the system's reason.
+void sync_file(const std::filesystem::path& file);
+
 }  // namespace segwave

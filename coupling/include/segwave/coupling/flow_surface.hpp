@@ -64,6 +64,10 @@ class FlowSurfaceSolver : public SurfaceSolver {
   SurfaceFlow solve(const FreeSurfaceState& state, const Stage& stage) override;
 
   const MovingGrid& grid() const { return *grid_; }
+  /// Continues from a checkpoint's grid (MovingGrid::restore).
+  void restore_grid(const grid::Coordinates& xy, const std::string& source) { grid_->restore(xy, source); }
+  /// At a checkpoint: the next solve starts as a resumed run's does (MovingGrid::drop_factorisation).
+  void drop_factorisation() { grid_->drop_factorisation(); }
   /// Stations of the free surface (its points' x, increasing).
   const std::vector<double>& stations() const { return grid_->stations(); }
   /// Potential of the last solve (A-side values on the cut, the cut's jumps).
@@ -101,20 +105,26 @@ struct BodyForces {
 /// from the solve at the step's start (StepFlows::start). phi_t at the body points, fixed
 /// in the body frame, from the body potential at the earlier evaluations: second-order
 /// backward differences once two earlier ones of the same interval exist, first order
-/// after one, 0 at the first (a start, or a resume: this history is not in the checkpoint).
-/// The history is this object's state; surface solves neither read nor change it.
+/// after one, 0 at the first start. The history is this object's state (a checkpoint
+/// carries it); surface solves neither read nor change it.
 class PressureForces {
  public:
+  struct Sample {
+    double time = 0.0;
+    std::vector<double> phi;  ///< body loop values
+  };
+
   /// The forces of a flow solved at `time`; nullopt without a body. Records its body
   /// potential for the next evaluations; an evaluation at or before an earlier one's time
   /// (a repeated or resumed time) first drops those samples.
   std::optional<BodyForces> evaluate(double time, const SurfaceFlow& flow);
 
+  /// The last two evaluations, newest last (for a checkpoint).
+  const std::vector<Sample>& history() const { return history_; }
+  /// Continues from a checkpoint's history.
+  void restore(std::vector<Sample> history) { history_ = std::move(history); }
+
  private:
-  struct Sample {
-    double time = 0.0;
-    std::vector<double> phi;  ///< body loop values
-  };
   std::vector<Sample> history_;  ///< the last two evaluations, newest last
 };
 

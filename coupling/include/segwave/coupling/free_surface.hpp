@@ -166,9 +166,4 @@ class FreeSurfaceIntegrator {
   FreeSurfaceParameters p_;
 };
 
-/// Checkpoints: full-precision text, readable by read_checkpoint; resuming from one
-/// continues the run as if uninterrupted (given the same solver state).
-void write_checkpoint(const std::filesystem::path& file, const FreeSurfaceState& state);
-FreeSurfaceState read_checkpoint(const std::filesystem::path& file);
-
 }  // namespace segwave::coupling

@@ -4,6 +4,7 @@
 /// regenerated with the elliptic generator, warm-started from the previous grid, its
 /// pattern, symbolic analysis and last factorisation kept across calls (every stage of
 /// every time step).
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -33,6 +34,14 @@ class MovingGrid {
   /// Moves the surface to y = eta and regenerates. Throws NumericalError if the grid does
   /// not converge or folds; the grid then stays at the last good state.
   grid::GenerationResult regenerate(const std::vector<double>& eta);
+
+  /// Continues from a recorded grid (a checkpoint's): its surface points must be the
+  /// stations, its points finite and its cells not folded; throws InputError naming
+  /// `source` otherwise. The factorisation is dropped (see drop_factorisation).
+  void restore(const grid::Coordinates& xy, const std::string& source);
+  /// The next regeneration starts without a factorisation, as a restored grid does: called
+  /// where a checkpoint is written, so that the run after it equals a resumed one.
+  void drop_factorisation() { generator_.drop_factorisation(); }
 
   const grid::GridSpec& spec() const { return spec_; }
   const grid::Linking& linking() const { return linking_; }

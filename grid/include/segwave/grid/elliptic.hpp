@@ -102,6 +102,11 @@ class EllipticGenerator {
 
   const Linking& linking() const { return *linking_; }
 
+  /// Frees the numeric factorisation (the symbolic analysis stays): the next PicardLu call
+  /// factorises at its first iteration, so that its result depends only on its inputs, not
+  /// on the calls before it (a run resumed from a checkpoint repeats it bit for bit).
+  void drop_factorisation();
+
  private:
   struct Factor;
   GenerationResult generate_sor(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);

@@ -9,3 +9,7 @@ target_compile_definitions(segwave_tests PRIVATE
 # test_bad_input.cpp runs the program itself.
 add_dependencies(segwave_tests segwave)
 gtest_discover_tests(segwave_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+# Kill -9 at random moments of a free-surface run and a full disk, then --resume: every
+# output equals the uninterrupted run's (2 trials here; scripts/kill_resume.sh N for more).
+add_test(NAME KillResume COMMAND ${PROJECT_SOURCE_DIR}/scripts/kill_resume.sh 2 $<TARGET_FILE:segwave>)
+set_tests_properties(KillResume PROPERTIES TIMEOUT 900)

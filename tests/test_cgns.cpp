@@ -454,7 +454,7 @@ TEST(Cgns, IrregularJunctionRangesStopShortOfTheGhostCorner) {
 TEST(Cgns, SelfMatchedOGridCutAndRoles) {
   std::vector<Point> body;
   for (int k = 0; k < 32; ++k) body.push_back({std::cos(2 * pi * k / 32), std::sin(2 * pi * k / 32)});
-  const OGrid og = make_o_grid(body, {0, 0}, 4.0, 9, false);
+  const OGrid og = make_o_grid(body, {0, 0}, 4.0, 9, OGridAnnulus::BarycentricFill);
   const GeneratedGrid& g = og.grid;
   const fs::path file = fresh_dir("cgns_ogrid") / "grid.cgns";
   pp::CgnsContent content;

@@ -70,17 +70,24 @@ void KeptCholesky::factorise() {
                          std::to_string(l_->minor) + " of " + std::to_string(l_->n) + ")");
   }
   current_ = true;
+  forgotten_ = false;
   spent_ = 0.0;
   solves_since_ = 0;
   ++counts_.factorisations;
   counts_.factorise_seconds += now_seconds() - t0;
 }
 
+void KeptCholesky::forget() {
+  history_.clear();
+  last_cost_ = 0.0;
+  forgotten_ = true;
+}
+
 void KeptCholesky::matrix_changed(bool keep) {
   current_ = false;
   // Renew when the last solve cost more than the mean since the factorisation (its own
   // flops included): from there on, keeping it makes the mean cost per solve grow.
-  if (!keep || counts_.factorisations == 0 ||
+  if (!keep || counts_.factorisations == 0 || forgotten_ ||
       (solves_since_ > 0 && last_cost_ * static_cast<double>(solves_since_) > factor_cost_ + spent_))
     factorise();
 }

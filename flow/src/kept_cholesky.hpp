@@ -56,6 +56,10 @@ class KeptCholesky {
   /// in every column, then that correction added; after max_iterations the matrix is
   /// factorised and solved directly. Throws NumericalError on a failed factorisation.
   void solve(int nrhs, const double* b, double* x, const KeptCholeskyOptions& options);
+  /// Starts over as a new object would: the next matrix_changed() factorises and the
+  /// solutions kept for initial guesses are forgotten (a run continued after a checkpoint
+  /// then equals one resumed from it).
+  void forget();
 
   const KeptCholeskyCounts& counts() const { return counts_; }
 
@@ -74,6 +78,7 @@ class KeptCholesky {
   cholmod_factor* l_ = nullptr;
   cholmod_dense *b_ = nullptr, *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;  // cholmod_solve2 workspaces
   bool current_ = false;          ///< the factorisation is of the current values
+  bool forgotten_ = false;        ///< forget() was called: factorise at the next matrix_changed()
   double factor_cost_ = 0.0;      ///< flops of a factorisation (CHOLMOD's count)
   double spent_ = 0.0;            ///< flops of the solves since the last factorisation
   long solves_since_ = 0;

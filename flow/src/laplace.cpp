@@ -378,6 +378,8 @@ void LaplaceSolver::assemble_matrix(const Coordinates& xy) {
 
 void LaplaceSolver::factorise() { spd_->factorise(); }
 
+void LaplaceSolver::forget_kept_factorisation() { spd_->forget(); }
+
 void LaplaceSolver::assemble(const Coordinates& xy) {
   assemble_matrix(xy);
   spd_->matrix_changed(solve_options_.method == LaplaceMethod::KeptFactorCg);

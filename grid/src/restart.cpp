@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <sstream>
 
 #include "segwave/core/atomic_file.hpp"

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstddef>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLStructuredGridWriter.h>
 
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/postprocess/vtk3d.hpp"
 
@@ -66,8 +66,10 @@ void write_structured(const std::filesystem::path& file, const std::array<int, 3
     }
     grid->GetPointData()->AddArray(a);
   }
+  // Written to a string, then through AtomicFile: a killed run leaves the previous file or
+  // the complete new one, never a half-written field.
   vtkNew<vtkXMLStructuredGridWriter> writer;
-  writer->SetFileName(file.string().c_str());
+  writer->WriteToOutputStringOn();
   writer->SetInputData(grid);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw binary, not base64
@@ -75,6 +77,10 @@ void write_structured(const std::filesystem::path& file, const std::array<int, 3
   writer->SetHeaderTypeToUInt64();
   SEGWAVE_REQUIRE(writer->Write() == 1, "cannot write " << file.string() << " (VTK error code "
                                                         << writer->GetErrorCode() << ")");
+  const std::string content = writer->GetOutputString();
+  write_file_atomically(file, [&](std::ostream& out) {
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  });
 }
 
 void require_sizes(const std::string& what, std::size_t n, const std::vector<double>& x, const std::vector<double>& y,
@@ -107,11 +113,10 @@ void write_index(const std::filesystem::path& file, const std::string& type, vtk
   root->SetAttribute("byte_order", "LittleEndian");
   root->SetAttribute("header_type", "UInt64");
   root->AddNestedElement(body);
-  std::ofstream out(file);
-  SEGWAVE_REQUIRE(out, "cannot open " << file.string() << " for writing");
-  out << "<?xml version=\"1.0\"?>\n";
-  root->PrintXML(out, vtkIndent());
-  SEGWAVE_REQUIRE(out.good(), "error writing " << file.string());
+  write_file_atomically(file, [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n";
+    root->PrintXML(out, vtkIndent());
+  });
 }
 
 }  // namespace

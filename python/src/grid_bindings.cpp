@@ -353,7 +353,8 @@ void bind_grid(py::module_& m) {
       "o_grid",
       [](const py::handle& body, std::pair<double, double> centre, double radius, int n_radial, bool generate,
          double generated_ratio) {
-        return grid::make_o_grid(points_from(body, "body"), {centre.first, centre.second}, radius, n_radial, generate,
+        return grid::make_o_grid(points_from(body, "body"), {centre.first, centre.second}, radius, n_radial,
+                                 generate ? grid::OGridAnnulus::Generated : grid::OGridAnnulus::BarycentricFill,
                                  generated_ratio);
       },
       py::arg("body"), py::kw_only(), py::arg("centre") = std::pair<double, double>{0.0, 0.0}, py::arg("radius"),

@@ -120,6 +120,9 @@ class LaplaceSolver {
   /// Numeric factorisation of the assembled matrix.
   void factorise();
   void set_solve_options(const LaplaceSolveOptions& options);
+  /// KeptFactorCg: the next assemble() factorises and the earlier solutions kept for
+  /// initial guesses are forgotten, as in a new solver (called where a checkpoint is written).
+  void forget_kept_factorisation();
   const LaplaceSolveOptions& solve_options() const { return solve_options_; }
   LaplaceSolveCounts solve_counts() const;
 

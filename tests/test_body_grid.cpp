@@ -333,7 +333,7 @@ TEST(BodyGridCase, FreeSurfaceCaseFileWithoutADeck) {
                                      "depht = 0.2\n\n" << tail;
   std::ostringstream out, err;
   EXPECT_EQ(app::run_segwave({"run", (dir / "bad.toml").string(), "--out", (dir / "bad").string()}, out, err), 1);
-  EXPECT_NE(err.str().find("bad.toml:2: grid.input: not with [body_grid]"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("bad.toml:2: grid.input = \"x.inp\": not with [body_grid]"), std::string::npos) << err.str();
   EXPECT_NE(err.str().find("bad.toml:7: body_grid.depht = 0.2: unknown key"), std::string::npos) << err.str();
   EXPECT_FALSE(fs::exists(dir / "bad"));
 

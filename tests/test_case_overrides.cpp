@@ -102,11 +102,11 @@ TEST(CaseOverrides, BadOverridesAreCheckedAsTheFileIsAndWriteNothing) {
     std::string set, expected;
   };
   const std::vector<Bad> cases{
-      {"stream.speed=\"fast\"", "--set: stream.speed: expected a number"},
-      {"stream.sped=1", "--set: [stream]: unknown keyword 'sped'"},
+      {"stream.speed=\"fast\"", "--set:1: stream.speed = \"fast\": expected a number in [-1000, 1000], found a string"},
+      {"stream.sped=1", "--set:1: stream.sped = 1: unknown key (allowed in [stream]: speed)"},
       {"stream.speed=", "--set"},
       {"body.digits.x=1", "--set: body.digits.x=1: body.digits is"},
-      {"stream.speed=0", "stream.speed: must not be 0"},
+      {"stream.speed=0", "--set:1: stream.speed = 0: must not be 0"},
   };
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const fs::path out = dir / std::to_string(k);
@@ -122,6 +122,6 @@ TEST(CaseOverrides, AFreeSurfaceCaseOverrideGoesThroughItsReader) {
   const fs::path tank = fs::path(SEGWAVE_SOURCE_DIR) / "cases/standing_wave_tank/standing_wave_tank.toml";
   const Outcome r = run({"run", tank.string(), "--out", (dir / "out").string(), "--set", "free_surface.end_time=-1"});
   EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("end_time must be positive"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--set:1: free_surface.end_time = -1: must be in (0, 1e6]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }

@@ -563,10 +563,22 @@ TEST(Cgns, FreeSurfaceRunNamesItsSidesAndMatchesTheLastVtkLevel) {
   const fs::path dir = fresh_dir("cgns_free_surface");
   const fs::path cases = fs::path(SEGWAVE_SOURCE_DIR) / "cases";
   const std::string deck = (cases / "duncan1983" / "resolution" / "coarse.inp").string();
+  // The case on the coarse make_deck.py deck instead of its [body_grid] (the deck's sides).
+  std::ifstream in(cases / "translating_hydrofoil" / "translating_hydrofoil.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string toml = text.str();
+  const std::size_t from = toml.find("[grid]"), to = toml.find("[body]");
+  ASSERT_TRUE(from != std::string::npos && to != std::string::npos && from < to);
+  toml.replace(from, to - from,
+               "[grid]\ninput = \"" + deck +
+                   "\"\nsurface = [[13, \"north\"], [12, \"north\"], [11, \"north\"]]\n"
+                   "body = [[4, \"south\"], [5, \"south\"], [1, \"south\"], [2, \"south\"], [3, \"south\"]]\n"
+                   "wake = [[3, \"east\"], [10, \"south\"]]\ntolerance = 1e-5\n\n");
+  std::ofstream(dir / "translating_deck.toml") << toml;
   std::ostringstream out, err;
-  ASSERT_EQ(app::run_segwave({"run", (cases / "translating_hydrofoil" / "translating_hydrofoil.toml").string(), "--out",
-                              (dir / "run").string(), "--set", "grid.input=\"" + deck + "\"", "--set",
-                              "free_surface.end_time=0.05", "--set", "free_surface.output_every=2"},
+  ASSERT_EQ(app::run_segwave({"run", (dir / "translating_deck.toml").string(), "--out", (dir / "run").string(),
+                              "--set", "free_surface.end_time=0.05", "--set", "free_surface.output_every=2"},
                              out, err),
             0)
       << err.str();

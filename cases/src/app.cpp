@@ -34,9 +34,9 @@ std::optional<std::filesystem::path> created_out_dir(const CLI::App& sub) {
   const CLI::Option* opt = sub.get_option_no_throw("--out");
   if (!opt || opt->count() == 0 || opt->results().front().empty()) return std::nullopt;
   const std::filesystem::path dir(opt->results().front());
+  // libstdc++ sets ec for a path that does not exist too (ENOENT), so the type decides.
   std::error_code ec;
-  if (std::filesystem::symlink_status(dir, ec).type() != std::filesystem::file_type::not_found || ec)
-    return std::nullopt;
+  if (std::filesystem::symlink_status(dir, ec).type() != std::filesystem::file_type::not_found) return std::nullopt;
   return dir;
 }
 

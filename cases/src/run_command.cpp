@@ -453,19 +453,30 @@ Subcommand add_run_command(CLI::App& parent) {
       ->allow_extra_args(false);
   return {sub, [opt](std::ostream& out, std::ostream& err) {
             const CaseInput input{opt->input, opt->overrides};
+            const fs::path dir(opt->out);
+            // The effective case goes beside the outputs; a run that stops before it has a
+            // checkpoint (a refused checkpoint, too many steps, a failed steady solve) leaves
+            // nothing of its own.
+            const bool had_case = fs::exists(dir / "case.toml");
+            const auto recorded = [&](auto&& body) {
+              record_effective_case(input, dir, out);
+              try {
+                return body();
+              } catch (...) {
+                if (!had_case && !fs::exists(dir / "checkpoint.txt")) fs::remove(dir / "case.toml");
+                throw;
+              }
+            };
             // Cases with a [free_surface] table are time-dependent (docs/free_surface.md).
             if (is_free_surface_case(opt->input)) {
               FreeSurfaceCase c = read_free_surface_case(input);
-              record_effective_case(input, opt->out, out);
-              return run_free_surface_case(std::move(c), opt->out, opt->resume, out, err);
+              return recorded([&] { return run_free_surface_case(std::move(c), opt->out, opt->resume, out, err); });
             }
             if (!opt->resume.empty())
               throw InputError(opt->input, {opt->input + ": --resume " + opt->resume +
                                             ": a steady case (no [free_surface] table) has no checkpoint to continue from"});
-            (void)err;
             SteadyRun run(*opt, out);
-            record_effective_case(input, opt->out, out);
-            return run.run();
+            return recorded([&] { return run.run(); });
           }};
 }
 

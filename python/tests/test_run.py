@@ -36,7 +36,7 @@ def test_steady_case_with_overrides_equals_the_command(out_dir):
 def test_free_surface_case_gives_profile_and_force_history(out_dir):
     lines = []
     r = segwave.run_case(str(TRANSLATING), str(out_dir / "run"),
-                         set=[f'grid.input="{COARSE_DECK}"', "free_surface.end_time=0.05",
+                         set=["body_grid.level=0", "free_surface.end_time=0.05",
                               "free_surface.output_every=2"],
                          progress=lambda info: lines.append(info["text"]))
     assert r["summary"]["status"] == "completed"
@@ -53,6 +53,6 @@ def test_free_surface_case_gives_profile_and_force_history(out_dir):
 
 
 def test_a_bad_override_raises_with_the_message(out_dir):
-    with pytest.raises(segwave.Error, match=r"--set: stream\.speed: expected a number"):
+    with pytest.raises(segwave.Error, match=r"--set:1: stream\.speed = \"fast\": expected a number"):
         segwave.run_case(str(NACA), str(out_dir / "bad"), set=['stream.speed="fast"'])
     assert not (out_dir / "bad").exists()

@@ -2,8 +2,9 @@
 // the progress display of long grid generations and the generator's progress hook.
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cctype>
 #include <sstream>
+#include <string_view>
 
 #include "commands.hpp"
 #include "grid_generation.hpp"
@@ -14,12 +15,42 @@
 using namespace segwave;
 namespace fs = std::filesystem;
 
+namespace {
+
+// "segwave X.Y.Z", optionally " (git <12 hex digits>[-dirty])", then a newline. (Checked by
+// hand: GCC 12's std::regex trips -Wmaybe-uninitialized in the sanitizer build.)
+bool is_version_line(std::string_view s) {
+  const auto digits = [&s](std::size_t min, bool hex) {
+    std::size_t n = 0;
+    while (n < s.size() && (hex ? std::isxdigit(static_cast<unsigned char>(s[n])) && !std::isupper(static_cast<unsigned char>(s[n]))
+                                : std::isdigit(static_cast<unsigned char>(s[n]))))
+      ++n;
+    s.remove_prefix(n);
+    return n >= min;
+  };
+  const auto literal = [&s](std::string_view t) {
+    if (s.substr(0, t.size()) != t) return false;
+    s.remove_prefix(t.size());
+    return true;
+  };
+  if (!(literal("segwave ") && digits(1, false) && literal(".") && digits(1, false) && literal(".") && digits(1, false)))
+    return false;
+  if (literal(" (git ")) {
+    const std::size_t before = s.size();
+    if (!digits(12, true) || before - s.size() != 12) return false;
+    literal("-dirty");
+    if (!literal(")")) return false;
+  }
+  return s == "\n";
+}
+
+}  // namespace
+
 TEST(Program, VersionIsTheProjectVersionAndTheCommit) {
   std::ostringstream out, err;
   ASSERT_EQ(app::run_segwave({"--version"}, out, err), 0) << err.str();
   EXPECT_EQ(out.str(), app::version_string() + "\n");
-  EXPECT_TRUE(std::regex_match(out.str(), std::regex(R"(segwave \d+\.\d+\.\d+( \(git [0-9a-f]{12}(-dirty)?\))?\n)")))
-      << out.str();
+  EXPECT_TRUE(is_version_line(out.str())) << out.str();
   EXPECT_EQ(out.str().substr(0, 8 + std::string(app::version).size()), std::string("segwave ") + app::version);
   EXPECT_TRUE(err.str().empty());
 }

@@ -109,7 +109,10 @@ TEST(Sweep, ProductRunsTwoAtATimeResumesAndGivesTheSameTableUnderMpi) {
   EXPECT_EQ(text_of(dir / "j2" / "sweep.csv"), csv);
 
   // mpirun -n 2: the points spread over two ranks, rank 0 gathers the same table.
-  const std::string command = std::string("mpirun -n 2 --allow-run-as-root --oversubscribe ") + SEGWAVE_PROGRAM +
+  // Under the sanitizer preset, leak detection is off for the ranks only: Open MPI keeps
+  // allocations of its dlopen'ed plugins until exit (unknown modules, not suppressible by name).
+  const std::string command = std::string("ASAN_OPTIONS=detect_leaks=0 mpirun -n 2 --allow-run-as-root --oversubscribe ") +
+                              "-x ASAN_OPTIONS " + SEGWAVE_PROGRAM +
                               " sweep " + file.string() + " --out " + (dir / "mpi").string() + " -j 1 > " +
                               (dir / "mpi.log").string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << text_of(dir / "mpi.log");

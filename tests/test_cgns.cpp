@@ -570,11 +570,16 @@ TEST(Cgns, FreeSurfaceRunNamesItsSidesAndMatchesTheLastVtkLevel) {
   std::string toml = text.str();
   const std::size_t from = toml.find("[grid]"), to = toml.find("[body]");
   ASSERT_TRUE(from != std::string::npos && to != std::string::npos && from < to);
+  // Its sides named in [grid.roles] (the deck's layout is the body grid's, grid/body_grid.hpp),
+  // the surface and the body by role name, the wake by default.
   toml.replace(from, to - from,
                "[grid]\ninput = \"" + deck +
-                   "\"\nsurface = [[13, \"north\"], [12, \"north\"], [11, \"north\"]]\n"
+                   "\"\nsurface = \"free_surface\"\nbody = [\"body\"]\ntolerance = 1e-5\n\n[grid.roles]\n"
+                   "free_surface = [[13, \"north\"], [12, \"north\"], [11, \"north\"]]\n"
                    "body = [[4, \"south\"], [5, \"south\"], [1, \"south\"], [2, \"south\"], [3, \"south\"]]\n"
-                   "wake = [[3, \"east\"], [10, \"south\"]]\ntolerance = 1e-5\n\n");
+                   "wake = [[3, \"east\"], [10, \"south\"]]\ninflow = [[6, \"west\"], [14, \"west\"], [13, \"west\"]]\n"
+                   "outflow = [[8, \"east\"], [9, \"east\"], [10, \"east\"], [11, \"east\"]]\n"
+                   "bottom = [[6, \"south\"], [7, \"south\"], [8, \"south\"]]\n\n");
   std::ofstream(dir / "translating_deck.toml") << toml;
   std::ostringstream out, err;
   ASSERT_EQ(app::run_segwave({"run", (dir / "translating_deck.toml").string(), "--out", (dir / "run").string(),
@@ -595,6 +600,16 @@ TEST(Cgns, FreeSurfaceRunNamesItsSidesAndMatchesTheLastVtkLevel) {
       if (b.family == "free_surface") {
         EXPECT_EQ(b.type, CGNS_ENUMV(BCTypeUserDefined));
       }
+      if (b.family == "inflow") {
+        EXPECT_EQ(b.type, CGNS_ENUMV(BCInflow));
+      }
+      if (b.family == "outflow") {
+        EXPECT_EQ(b.type, CGNS_ENUMV(BCOutflow));
+      }
+      if (b.family == "bottom") {
+        EXPECT_EQ(b.type, CGNS_ENUMV(BCWall));
+      }
+      EXPECT_EQ(b.name.rfind("seg", 0), std::string::npos) << b.name << ": every fixed side has a role";
     }
     for (const Record1to1& r : z.interfaces) ++interface_names[r.name];
     ASSERT_EQ(z.fields.count("Potential"), 1u) << z.name;
@@ -603,6 +618,9 @@ TEST(Cgns, FreeSurfaceRunNamesItsSidesAndMatchesTheLastVtkLevel) {
   }
   EXPECT_EQ(bc_names["free_surface"], 3);  // one side in each of three segments
   EXPECT_EQ(bc_names["body"], 5);
+  EXPECT_EQ(bc_names["inflow"], 3);
+  EXPECT_EQ(bc_names["outflow"], 4);
+  EXPECT_EQ(bc_names["bottom"], 3);
   EXPECT_EQ(interface_names["wake"], 2);   // the cut's two pieces, each named on its own side
   EXPECT_GT(check_interfaces(zones), 0);
 
@@ -629,6 +647,7 @@ TEST(Cgns, FreeSurfaceRunNamesItsSidesAndMatchesTheLastVtkLevel) {
   auto* mb = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
   ASSERT_NE(mb, nullptr);
   ASSERT_EQ(mb->GetNumberOfBlocks(), static_cast<unsigned>(zones.size()));
+  int inflow_points = 0;
   for (unsigned s = 0; s < mb->GetNumberOfBlocks(); ++s) {
     auto* g = vtkStructuredGrid::SafeDownCast(mb->GetBlock(s));
     ASSERT_NE(g, nullptr);
@@ -637,10 +656,26 @@ TEST(Cgns, FreeSurfaceRunNamesItsSidesAndMatchesTheLastVtkLevel) {
     vtkDataArray* phi = g->GetPointData()->GetArray("phi");
     vtkDataArray* kind = g->GetPointData()->GetArray("point_kind");
     ASSERT_TRUE(phi && kind);
+    // The velocity in the body's frame and cp = 1 - |v|^2 / U^2 (U = 0.8 m/s from the
+    // impulsive start); at the inflow (x = -2 m, ten chords upstream) the stream itself.
+    vtkDataArray* velocity = g->GetPointData()->GetArray("velocity");
+    vtkDataArray* cp = g->GetPointData()->GetArray("cp");
+    ASSERT_TRUE(velocity && cp);
+    ASSERT_EQ(velocity->GetNumberOfComponents(), 3);
+    const double U = 0.8;
     for (vtkIdType q = 0; q < g->GetNumberOfPoints(); ++q) {
       const auto m = static_cast<std::size_t>(q);
       double p[3];
       g->GetPoint(q, p);
+      const double* v = velocity->GetTuple3(q);
+      ASSERT_TRUE(std::isfinite(v[0]) && std::isfinite(v[1])) << z.name << " " << q;
+      EXPECT_EQ(v[2], 0.0);
+      EXPECT_NEAR(cp->GetTuple1(q), 1.0 - (v[0] * v[0] + v[1] * v[1]) / (U * U), 1e-12) << z.name << " " << q;
+      if (p[0] == -2.0) {
+        ++inflow_points;
+        EXPECT_NEAR(v[0], U, 0.01 * U) << z.name << " y = " << p[1];
+        EXPECT_NEAR(v[1], 0.0, 0.01 * U) << z.name << " y = " << p[1];
+      }
       EXPECT_EQ(p[0], z.x[m]);
       EXPECT_EQ(p[1], z.y[m]);
       EXPECT_EQ(kind->GetTuple1(q), z.fields.at("PointKind")[m]);
@@ -649,4 +684,5 @@ TEST(Cgns, FreeSurfaceRunNamesItsSidesAndMatchesTheLastVtkLevel) {
       }
     }
   }
+  EXPECT_GT(inflow_points, 0);
 }

@@ -42,7 +42,10 @@ fs::path write_sweep(const fs::path& dir) {
                          "set = [\"body.points=48\", \"grid.radial_points=31\"]\n"
                          "figures = [\"lift_coefficient\", \"circulation\", \"drag_coefficient\"]\n"
                          "[[parameter]]\nkey = \"body.alpha_deg\"\nvalues = [0.0, 2.0, 4.0]\n"
-                         "[[parameter]]\nkey = \"stream.speed\"\nvalues = [1.0, 2]\n";
+                         "[[parameter]]\nkey = \"stream.speed\"\nvalues = [1.0, 2]\n"
+                         "[[plot]]\nfile = \"lift.png\"\nx = \"body.alpha_deg\"\ny = [\"lift_coefficient\", \"circulation\"]\n"
+                         "x_label = \"alpha (deg)\"\nreference = \"thin_airfoil.csv\"\nreference_label = \"2 pi alpha\"\n";
+  std::ofstream(dir / "thin_airfoil.csv") << "body.alpha_deg,lift_coefficient\n0,0\n4,0.43864908449286\n";
   return file;
 }
 
@@ -92,6 +95,10 @@ TEST(Sweep, ProductRunsTwoAtATimeResumesAndGivesTheSameTableUnderMpi) {
   const std::string csv = text_of(dir / "j2" / "sweep.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "point,dir,body.alpha_deg,stream.speed,exit,lift_coefficient,circulation,drag_coefficient");
+  // The [[plot]]: a PNG of the figures against the incidence, beside the table.
+  const std::string png = text_of(dir / "j2" / "lift.png");
+  EXPECT_GT(png.size(), 1000u) << out;
+  EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n") << out;
 
   // Run again: every point is finished and skipped, the table is the same; a point whose
   // status is gone runs again.
@@ -118,6 +125,7 @@ TEST(Sweep, ProductRunsTwoAtATimeResumesAndGivesTheSameTableUnderMpi) {
   ASSERT_EQ(std::system(command.c_str()), 0) << text_of(dir / "mpi.log");
   EXPECT_EQ(text_of(dir / "mpi" / "sweep.csv"), csv) << text_of(dir / "mpi.log");
   EXPECT_NE(text_of(dir / "mpi.log").find("over 2 MPI ranks"), std::string::npos) << text_of(dir / "mpi.log");
+  EXPECT_EQ(text_of(dir / "mpi" / "lift.png").substr(0, 8), "\x89PNG\r\n\x1a\n") << text_of(dir / "mpi.log");
 }
 
 TEST(Sweep, BadSweepFilesAreRefusedWholeAndWriteNothing) {
@@ -125,12 +133,14 @@ TEST(Sweep, BadSweepFilesAreRefusedWholeAndWriteNothing) {
   std::ofstream(dir / "bad.toml") << "base = \"missing.toml\"\ncombine = \"zip\"\nfigure = [\"cl\"]\n"
                                      "[[parameter]]\nkey = \"body.alpha_deg\"\nvalues = [1.0, 2.0]\n"
                                      "[[parameter]]\nkey = \"stream.speed\"\nvalues = [1.0, [2.0]]\n"
-                                     "[[parameter]]\nkey = \"stream..speed\"\nvalues = [1.0]\n";
+                                     "[[parameter]]\nkey = \"stream..speed\"\nvalues = [1.0]\n"
+                                     "[[plot]]\nfile = \"cl.svg\"\nx = \"body.speed\"\ny = [\"cl\"]\n";
   std::string out, err;
   EXPECT_EQ(sweep({(dir / "bad.toml").string(), "--out", (dir / "out").string()}, &out, &err), 1);
   EXPECT_FALSE(fs::exists(dir / "out"));
   for (const char* expected : {"bad.toml:1: base", "no case file", "figure = [\"cl\"]: unknown key",
                                "parameter[2].values[2] = [2]: expected a number, a string or true/false, found an array",
-                               "stream..speed\": not a dotted case key", "needs lists of one length"})
+                               "stream..speed\": not a dotted case key", "needs lists of one length",
+                               "plot[1].file = \"cl.svg\": a PNG file name", "plot[1].x = \"body.speed\": not a swept key (swept: body.alpha_deg, stream.speed, stream..speed)"})
     EXPECT_NE(err.find(expected), std::string::npos) << expected << "\n" << err;
 }

@@ -215,3 +215,60 @@ TEST(Vtk, GridCommandBlocksAreThePlot3dGridWithPointKinds) {
       }
   }
 }
+
+// A free-surface run of a uniform stream (the tank's grid, U = 0.5 m/s from an impulsive
+// start, a flat still surface, no body): the flow is the stream itself, so every time level
+// of grid.pvd after the start has phi = 0, velocity = (U, 0, 0) and cp = 0 at every point; the
+// level t = 0 is the fluid at rest (U(0) = 0): velocity 0 and cp = 1.
+TEST(Vtk, FreeSurfaceLevelsCarryVelocityAndCpOfTheSolution) {
+  const fs::path dir = fresh_dir("free_surface_stream");
+  const std::string tank = std::string(SEGWAVE_SOURCE_DIR) + "/cases/standing_wave_tank/standing_wave_tank.toml";
+  std::ostringstream out, err;
+  ASSERT_EQ(segwave::app::run_segwave({"run", tank, "--out", dir.string(), "--set", "free_surface.speed=0.5", "--set",
+                                       "free_surface.amplitude=0.0", "--set", "free_surface.end_time=0.0565", "--set",
+                                       "free_surface.output_every=2"},
+                                      out, err),
+            0)
+      << err.str();
+  vtkSmartPointer<vtkXMLDataElement> pvd;
+  pvd.TakeReference(vtkXMLUtilities::ReadElementFromFile((dir / "grid.pvd").string().c_str()));
+  ASSERT_NE(pvd, nullptr);
+  vtkXMLDataElement* collection = pvd->FindNestedElementWithName("Collection");
+  ASSERT_NE(collection, nullptr);
+  ASSERT_GE(collection->GetNumberOfNestedElements(), 3);  // t = 0 and two output steps
+  for (int level = 0; level < collection->GetNumberOfNestedElements(); ++level) {
+    const auto mb = read_vtm(dir / collection->GetNestedElement(level)->GetAttribute("file"));
+    ASSERT_NE(mb, nullptr);
+    ASSERT_EQ(mb->GetNumberOfBlocks(), 2u);
+    for (unsigned k = 0; k < mb->GetNumberOfBlocks(); ++k) {
+      auto* g = vtkStructuredGrid::SafeDownCast(mb->GetBlock(k));
+      ASSERT_NE(g, nullptr);
+      vtkDataArray* phi = g->GetPointData()->GetArray("phi");
+      vtkDataArray* velocity = g->GetPointData()->GetArray("velocity");
+      vtkDataArray* cp = g->GetPointData()->GetArray("cp");
+      ASSERT_TRUE(phi && velocity && cp) << "level " << level;
+      ASSERT_EQ(velocity->GetNumberOfComponents(), 3);
+      const double U = level == 0 ? 0.0 : 0.5;
+      for (vtkIdType q = 0; q < g->GetNumberOfPoints(); ++q) {
+        const double* v = velocity->GetTuple3(q);
+        ASSERT_NEAR(v[0], U, 1e-12) << "level " << level << " segment " << k + 1 << " point " << q;
+        ASSERT_NEAR(v[1], 0.0, 1e-12);
+        ASSERT_EQ(v[2], 0.0);
+        ASSERT_NEAR(cp->GetTuple1(q), level == 0 ? 1.0 : 0.0, 1e-12);
+        ASSERT_NEAR(phi->GetTuple1(q), 0.0, 1e-12);
+      }
+    }
+  }
+  // Without a stream (U0 = 0) cp is not defined and not written; the velocity is.
+  const fs::path still = fresh_dir("free_surface_still");
+  ASSERT_EQ(segwave::app::run_segwave({"run", tank, "--out", still.string(), "--set", "free_surface.end_time=0.0113"},
+                                      out, err),
+            0)
+      << err.str();
+  const auto mb = read_vtm(still / "fields" / "grid_0.vtm");
+  ASSERT_NE(mb, nullptr);
+  auto* g = vtkStructuredGrid::SafeDownCast(mb->GetBlock(0));
+  ASSERT_NE(g, nullptr);
+  EXPECT_NE(g->GetPointData()->GetArray("velocity"), nullptr);
+  EXPECT_EQ(g->GetPointData()->GetArray("cp"), nullptr);
+}

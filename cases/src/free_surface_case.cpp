@@ -18,10 +18,12 @@
 #include "body_grid_input.hpp"
 #include "grid_input.hpp"
 #include "segment_blocks.hpp"
+#include "side_roles.hpp"
 #include "toml_input.hpp"
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/coupling/checkpoint.hpp"
+#include "segwave/flow/derived.hpp"
 #include "segwave/grid/deck.hpp"
 #include "segwave/postprocess/cgns.hpp"
 #include "segwave/postprocess/plot.hpp"
@@ -62,12 +64,23 @@ void read_grid_table(TomlTable& gt, const fs::path& file, TomlDocument& doc, Fre
       gt.problem("input", e.what());
     }
   }
-  // Segments are checked against the grid when it could be read.
+  // Segments are checked against the grid when it could be read. The sides may be named by
+  // the roles of [grid.roles]; surface, body and wake default to theirs.
   const int n = c.spec.n_segments();
-  if (gt.require("surface", c.flow.surface, n) && c.flow.surface.empty())
+  if (auto rt = gt.table("roles")) c.roles = read_side_roles(*rt, c.spec);
+  const auto sides = [&](std::string_view key, std::string_view role, std::vector<grid::SideRef>& to) {
+    if (gt.has(key)) return gt.read(key, to, n, c.roles);
+    const auto it = c.roles.sides.find(role);
+    if (it == c.roles.sides.end()) return false;
+    to = it->second;
+    return true;
+  };
+  if (!gt.has("surface") && !c.roles.sides.count("free_surface"))
+    gt.require("surface", c.flow.surface, n);  // missing
+  else if (sides("surface", "free_surface", c.flow.surface) && c.flow.surface.empty())
     gt.problem("surface", "lists no sides (the free surface needs at least one fixed side)");
-  gt.read("body", c.flow.body.sides, n);
-  gt.read("wake", c.flow.body.cut, n);
+  sides("body", "body", c.flow.body.sides);
+  sides("wake", "wake", c.flow.body.cut);
   if (!c.flow.body.cut.empty() && c.flow.body.sides.empty())
     gt.problem("wake", "a wake cut needs the body sides (body = [[segment, \"side\"], ...])");
   c.flow.body.sharp_trailing_edge = !c.flow.body.cut.empty();
@@ -119,7 +132,7 @@ void read_beach(TomlTable& b, FreeSurfaceCase& c) {
 
 void read_reference(TomlTable& ref, const fs::path& file, FreeSurfaceCase& c) {
   std::string kind;
-  if (!ref.require("kind", kind, {"standing_wave", "cylinder", "duncan"})) {
+  if (!ref.require("kind", kind, {"standing_wave", "cylinder", "duncan", "train"})) {
     ref.skip({"depth", "radius", "window", "data", "data_unit"});
     return;
   }
@@ -146,7 +159,7 @@ void read_reference(TomlTable& ref, const fs::path& file, FreeSurfaceCase& c) {
     if (!(c.speed > 0)) ref.problem("kind", "the cylinder's linear train needs free_surface.speed > 0");
     if (ok && c.speed > 0 && has_window)
       c.linear_amplitude = postprocess::cylinder_wave_amplitude(c.parameters.gravity, c.speed, radius, depth);
-  } else {
+  } else if (kind == "duncan") {
     std::string data;
     if (ref.require("data", data)) {
       c.data_file = file.parent_path() / data;
@@ -182,6 +195,7 @@ void read_built_grid(TomlTable* gt, TomlTable bt, const fs::path& file, TomlDocu
     c.flow.body.sides = bg->roles.body;
     c.flow.body.cut = bg->roles.wake;
     c.flow.body.sharp_trailing_edge = !bg->roles.wake.empty();
+    c.roles = side_roles(bg->roles);
     c.chord = p.chord;
     c.body_grid = std::move(bg);
   } catch (const InputError& e) {
@@ -271,8 +285,10 @@ std::unique_ptr<coupling::MovingGrid> moving_grid(const FreeSurfaceCase& c) {
 // history and force lines, the outputs, and the summary.
 class FreeSurfaceRun {
  public:
-  FreeSurfaceRun(const FreeSurfaceCase& c, fs::path dir, std::string resume, std::ostream& out, std::ostream& err)
+  FreeSurfaceRun(const FreeSurfaceCase& c, fs::path dir, std::string resume, double progress_every, std::ostream& out,
+                 std::ostream& err)
       : c_(c),
+        progress_every_(progress_every),
         dir_(std::move(dir)),
         resume_(std::move(resume)),
         out_(out),
@@ -496,26 +512,53 @@ class FreeSurfaceRun {
     }
   }
 
-  // The profile and the fields (grid and phi of the last solve) of an output step.
+  // The profile and the fields of an output step: the grid and phi of the last solve, the
+  // velocity (U + phi_x, phi_y) in the body's frame, U the stream at the step's time, and
+  // cp = 1 - |v|^2 / U0^2 (the case's speed U0; its steady part: phi_t is left out; not
+  // written when U0 = 0). A ghost corner shows its inner corner's values; before the first
+  // solve phi is 0.
   void output(const coupling::FreeSurfaceState& st) {
     for (std::size_t j = 0; j < st.x.size(); ++j)
       csv_[0] << st.time << ',' << st.x[j] << ',' << st.eta[j] << ',' << st.phi_s[j] << '\n';
     const std::string stem = "grid_" + std::to_string(st.step);
+    const grid::Linking& L = solver_.grid().linking();
     const std::vector<double>& phi = solver_.potential().phi;
     std::vector<postprocess::StructuredBlock> blocks =
-        segment_blocks(solver_.grid().linking(), solver_.grid().coordinates(), "phi",
+        segment_blocks(L, solver_.grid().coordinates(), "phi",
                        [&phi](int g) { return g >= 0 && !phi.empty() ? phi[g] : 0.0; });
-    add_point_kinds(blocks, solver_.grid().linking());
+    const double U = c_.parameters.speed(st.time);
+    flow::PointField v;
+    if (!phi.empty()) v = flow::point_gradient(solver_.laplace(), solver_.grid().coordinates(), solver_.potential());
+    v.x.resize(static_cast<std::size_t>(L.n_points()), 0.0);
+    v.y.resize(static_cast<std::size_t>(L.n_points()), 0.0);
+    const auto global = [&L](const grid::LocalPoint& p) {
+      const int g = L.global(p.segment, p.i, p.j);
+      return static_cast<std::size_t>(g >= 0 ? g : L.global(p.segment, p.i == 0 ? 1 : p.i - 1, p.j == 0 ? 1 : p.j - 1));
+    };
+    add_point_vector(blocks, L, "velocity", [&](const grid::LocalPoint& p) {
+      const std::size_t g = global(p);
+      return std::array<double, 2>{U + v.x[g], v.y[g]};
+    });
+    if (c_.speed > 0)
+      add_point_scalar(blocks, L, "cp", [&](const grid::LocalPoint& p) {
+        const std::size_t g = global(p);
+        const double vx = U + v.x[g], vy = v.y[g];
+        return 1.0 - (vx * vx + vy * vy) / (c_.speed * c_.speed);
+      });
+    add_point_kinds(blocks, L);
     postprocess::write_vtm(dir_ / "fields", stem, blocks);
     pvd_.push_back({st.time, "fields/" + stem + ".vtm"});
     output_step_.push_back(st.step);
     write_grid_cgns();
   }
 
-  // The progress line on standard error, at most once a second and at the end.
+  // The progress line on standard error, at most once every progress_every_ seconds (after
+  // every step for 0) and at the end.
   void progress() {
     const auto now = clock::now();
-    if (std::chrono::duration<double>(now - last_progress_).count() <= 1.0 && state_.step != n_steps_) return;
+    if (progress_every_ > 0 && std::chrono::duration<double>(now - last_progress_).count() <= progress_every_ &&
+        state_.step != n_steps_)
+      return;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = static_cast<double>(state_.step - first_step_) / std::max(elapsed, 1e-9);
     const auto [lo, hi] = std::minmax_element(state_.eta.begin(), state_.eta.end());
@@ -540,6 +583,10 @@ class FreeSurfaceRun {
     j["steps"] = s.step;
     j["dt"] = dt_;
     j["stations"] = s.x.size();
+    {
+      const auto [lo, hi] = std::minmax_element(s.eta.begin(), s.eta.end());
+      j["wave_height"] = *hi - *lo;  // of the final surface, crest to trough (m)
+    }
     j["grid_points"] = solver_.grid().linking().n_points();
     if (c_.body_grid) {
       const grid::BodyGrid& bg = *c_.body_grid;
@@ -631,6 +678,7 @@ class FreeSurfaceRun {
     for (const grid::SideRef& s : c_.flow.surface) content.roles.push_back({"free_surface", s});
     for (const grid::SideRef& s : c_.flow.body.sides) content.roles.push_back({"body", s});
     for (const grid::SideRef& s : c_.flow.body.cut) content.roles.push_back({"wake", s});
+    content.roles = cgns_side_roles(content.roles, c_.roles);  // inflow, outflow, bottom
     const std::vector<double>& phi = solver_.potential().phi;
     if (!phi.empty()) {
       postprocess::PointField potential{"Potential", {}};
@@ -670,6 +718,7 @@ class FreeSurfaceRun {
 
   using clock = std::chrono::steady_clock;
   const FreeSurfaceCase& c_;
+  const double progress_every_;
   const fs::path dir_;
   const std::string resume_;
   std::ostream& out_;
@@ -699,10 +748,10 @@ class FreeSurfaceRun {
 }  // namespace
 
 int run_free_surface_case(const FreeSurfaceCase& c, const fs::path& dir, const std::string& resume,
-                          std::ostream& out, std::ostream& err) {
+                          std::ostream& out, std::ostream& err, double progress_every) {
   std::unique_ptr<FreeSurfaceRun> run;
   try {
-    run = std::make_unique<FreeSurfaceRun>(c, dir, resume, out, err);
+    run = std::make_unique<FreeSurfaceRun>(c, dir, resume, progress_every, out, err);
   } catch (const InputError& e) {
     // The surface, body and wake sides are the case file's: its name leads.
     std::vector<std::string> problems;

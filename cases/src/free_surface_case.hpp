@@ -8,6 +8,7 @@
 #include <string>
 
 #include "case_overrides.hpp"
+#include "toml_input.hpp"
 #include "segwave/coupling/flow_surface.hpp"
 #include "segwave/coupling/free_surface.hpp"
 #include "segwave/grid/body_grid.hpp"
@@ -22,6 +23,10 @@ struct FreeSurfaceCase {
   /// its spec, flow's sides are its roles, and the run starts from its coordinates and
   /// keeps its control (the held near-body layers).
   std::shared_ptr<const grid::BodyGrid> body_grid;
+  /// The sides the grid knows by role: the builder's for [body_grid], [grid.roles] of a
+  /// deck or TOML grid case (empty without it). flow's surface, body and wake are the
+  /// case's choice (by default these roles); the CGNS patches are named by both.
+  SideRoles roles;
   coupling::FlowSurfaceOptions flow;
   coupling::FreeSurfaceParameters parameters;
   double speed = 0.0;  ///< U0 (m/s)
@@ -66,8 +71,10 @@ bool is_free_surface_case(const std::filesystem::path& file);
 
 /// Runs a case into out_dir (see docs/free_surface.md for the outputs). resume: a
 /// checkpoint to continue from ("" for none). Returns the exit status: 0 done, 1 stopped
-/// by a numerical failure (the last good state is written as checkpoint.txt).
+/// by a numerical failure (the last good state is written as checkpoint.txt). The progress
+/// line goes to err at most every progress_every seconds (0: after every step) and at the end.
 int run_free_surface_case(const FreeSurfaceCase& c, const std::filesystem::path& out_dir,
-                          const std::string& resume, std::ostream& out, std::ostream& err);
+                          const std::string& resume, std::ostream& out, std::ostream& err,
+                          double progress_every = 1.0);
 
 }  // namespace segwave::app

@@ -19,6 +19,7 @@
 #include "grid_input.hpp"
 #include "case_overrides.hpp"
 #include "segment_blocks.hpp"
+#include "side_roles.hpp"
 #include "toml_input.hpp"
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/flow/steady.hpp"
@@ -44,6 +45,7 @@ struct RunOptions {
   bool no_vtk = false;
   std::string resume;  ///< free-surface cases: checkpoint to continue from
   std::vector<std::string> overrides;  ///< --set key=value, in order
+  double progress_every = 1.0;         ///< free-surface cases: seconds between progress lines
 };
 
 // A [[boundary]] table: the condition of one fixed side.
@@ -79,7 +81,21 @@ struct FlowCase {
   grid::SideRef cut{0, Side::East};
   bool kutta = true;
   double circulation = 0.0;
+  /// The sides by role: [grid.roles] of a general grid (checked against it once read), the
+  /// O-grid's body (segment 1 south) and wake cut (segment 1 east).
+  SideRoles roles;
 };
+
+// `role = "name"` (or a list of role names and [segment, "side"] pairs) in place of
+// segment and side: the sides it names, or empty when absent or wrong (reported).
+std::vector<grid::SideRef> role_sides(TomlTable& t, const FlowCase& c, std::initializer_list<std::string_view> instead) {
+  std::vector<grid::SideRef> sides;
+  if (!t.has("role")) return sides;
+  for (std::string_view k : instead)
+    if (t.has(k)) t.problem(k, "not with role (the role names the sides)");
+  if (t.read("role", sides, 0, c.roles) && sides.empty()) t.problem("role", "names no sides");
+  return sides;
+}
 
 // [body] of a general grid: the first body side and its continuations.
 void read_general_body(TomlTable& t, FlowCase& c) {
@@ -88,6 +104,10 @@ void read_general_body(TomlTable& t, FlowCase& c) {
   c.body = {segment - 1, Side::South};
   t.read("side", c.body.side);
   t.read("continue", c.body_more);
+  if (const auto sides = role_sides(t, c, {"segment", "side", "continue"}); !sides.empty()) {
+    c.body = sides.front();
+    c.body_more.assign(sides.begin() + 1, sides.end());
+  }
   t.read("chord", c.chord, Bounds::left_open(0, 1e6));
   t.read("sharp_trailing_edge", c.sharp);
 }
@@ -107,20 +127,24 @@ void read_section(TomlTable& t, FlowCase& c) {
   t.read("points", c.points, IntBounds::closed(16, 1 << 20));
 }
 
+// A [[boundary]] table: the condition of one side (segment, side) or of every side of a
+// role (role).
 void read_boundary(TomlTable& t, bool general, FlowCase& c) {
   BoundaryEntry e;
   e.line = t.line();
   int segment = 1;
   std::string condition;
-  t.read("segment", segment, IntBounds::at_least(1));
-  const bool has_side = t.require("side", e.side.side);
+  const bool by_role = t.has("role");
+  const std::vector<grid::SideRef> sides = role_sides(t, c, {"segment", "side"});
+  if (!by_role) t.read("segment", segment, IntBounds::at_least(1));
+  const bool has_side = !by_role && t.require("side", e.side.side);
   t.require("condition", condition, {"body", "wall", "flux", "potential", "vortex"});
   t.read("value", e.bc.value, Bounds::any());
   e.side.segment = segment - 1;
   if (!general && segment != 1) t.problem("segment", "the O-grid has one segment (1)");
   if (!general && has_side && e.side.side != Side::South && e.side.side != Side::North)
     t.problem("side", "the O-grid's fixed sides are south and north");
-  if (!has_side) return;
+  if (!has_side && sides.empty()) return;
   // A side that was read counts as given, also when its condition is wrong (reported).
   using Kind = flow::SideCondition::Kind;
   e.bc.kind = condition == "body" ? Kind::Body
@@ -128,11 +152,15 @@ void read_boundary(TomlTable& t, bool general, FlowCase& c) {
               : condition == "flux" ? Kind::Flux
               : condition == "potential" ? Kind::Potential
                                          : Kind::Vortex;
-  for (const auto& o : c.boundaries)
-    if (o.side == e.side)
-      t.problem("side", "segment " + std::to_string(segment) + " side " + std::string(grid::side_name(e.side.side)) +
-                            " is given twice (also line " + std::to_string(o.line) + ")");
-  c.boundaries.push_back(e);
+  for (const grid::SideRef& side : by_role ? sides : std::vector<grid::SideRef>{e.side}) {
+    e.side = side;
+    for (const auto& o : c.boundaries)
+      if (o.side == e.side)
+        t.problem(by_role ? "role" : "side", "segment " + std::to_string(side.segment + 1) + " side " +
+                                                 std::string(grid::side_name(side.side)) + " is given twice (also line " +
+                                                 std::to_string(o.line) + ")");
+    c.boundaries.push_back(e);
+  }
 }
 
 void read_wake(TomlTable& t, bool general, FlowCase& c) {
@@ -140,10 +168,16 @@ void read_wake(TomlTable& t, bool general, FlowCase& c) {
   t.read("segment", segment, IntBounds::at_least(1));
   c.cut = {segment - 1, Side::East};
   const bool side_ok = t.read("side", c.cut.side) || !t.has("side");
+  const std::vector<grid::SideRef> sides = role_sides(t, c, {"segment", "side", "continue"});
+  if (!sides.empty()) {
+    c.cut = sides.front();
+    c.cut_more.assign(sides.begin() + 1, sides.end());
+    segment = c.cut.segment + 1;
+  }
   t.read("kutta", c.kutta);
   t.read("circulation", c.circulation, Bounds::closed(-1e6, 1e6));
   c.vortex_centre_given = t.read("vortex_centre", c.vortex_centre, Bounds::closed(-1e6, 1e6));
-  if (t.read("continue", c.cut_more) && !general && !c.cut_more.empty())
+  if ((t.read("continue", c.cut_more) || !sides.empty()) && !general && !c.cut_more.empty())
     t.problem("continue", "only with a [grid] file");
   if (!side_ok) return;
   if (!general && (segment != 1 || (c.cut.side != Side::East && c.cut.side != Side::West)))
@@ -158,6 +192,9 @@ FlowCase read_case(const CaseInput& input) {
   TomlDocument doc = case_document(input);
   TomlTable root = doc.root();
   FlowCase c;
+  c.roles.origin = "the O-grid";
+  c.roles.sides["body"] = {{0, Side::South}};
+  c.roles.sides["wake"] = {{0, Side::East}};
   if (auto t = root.table("stream"))
     if (t->read("speed", c.U, Bounds::closed(-1e3, 1e3)) && c.U == 0.0) t->problem("speed", "must not be 0");
   auto grid_t = root.table("grid");
@@ -165,6 +202,8 @@ FlowCase read_case(const CaseInput& input) {
   if (grid_t && general) {
     std::string grid_file;
     if (grid_t->read("file", grid_file)) c.grid_file = (file.parent_path() / grid_file).string();
+    auto rt = grid_t->table("roles");
+    c.roles = rt ? read_side_roles(*rt, grid::GridSpec{}) : SideRoles{};
   } else if (grid_t) {
     grid_t->read("far_radius", c.far_radius, Bounds::left_open(1, 1e6));
     grid_t->read("radial_points", c.radial_points, IntBounds::closed(5, 1 << 20));
@@ -229,6 +268,11 @@ void check_against_grid(const FlowCase& c, const grid::GridSpec& spec, const std
   for (const auto& ref : c.body_more)
     if (!exists(ref) || !fixed(ref))
       problems.push_back(source + ": body.continue: " + label(ref) + " is not a fixed side of the grid");
+  for (const auto& [role, sides] : c.roles.sides)
+    for (const auto& ref : sides)
+      if (!exists(ref) || fixed(ref) != (role != "wake"))
+        problems.push_back(source + ": grid.roles." + role + ": " + label(ref) + " is not a " +
+                           (role == "wake" ? "matched" : "fixed") + " side of the grid");
   if (!problems.empty()) throw InputError(source, problems);
 }
 
@@ -446,6 +490,9 @@ Subcommand add_run_command(CLI::App& parent) {
   sub->add_option("--out", opt->out, "output directory")->required();
   sub->add_flag("--no-vtk", opt->no_vtk, "skip the VTK field output");
   sub->add_option("--resume", opt->resume, "free-surface cases: continue from this checkpoint.txt");
+  sub->add_option("--progress-every", opt->progress_every,
+                  "free-surface cases: seconds between progress lines on standard error (default 1; 0: every step)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--set", opt->overrides,
                   "override a case key, checked as in the file: --set free_surface.speed=0.9 (repeatable;\n"
                   "strings in TOML quotes: --set 'grid.input=\"fine.toml\"'); the effective case goes to DIR/case.toml")
@@ -470,7 +517,7 @@ Subcommand add_run_command(CLI::App& parent) {
             // Cases with a [free_surface] table are time-dependent (docs/free_surface.md).
             if (is_free_surface_case(opt->input)) {
               FreeSurfaceCase c = read_free_surface_case(input);
-              return recorded([&] { return run_free_surface_case(std::move(c), opt->out, opt->resume, out, err); });
+              return recorded([&] { return run_free_surface_case(std::move(c), opt->out, opt->resume, out, err, opt->progress_every); });
             }
             if (!opt->resume.empty())
               throw InputError(opt->input, {opt->input + ": --resume " + opt->resume +

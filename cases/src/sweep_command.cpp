@@ -24,6 +24,7 @@
 
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
+#include "segwave/postprocess/plot.hpp"
 #include "toml_input.hpp"
 
 extern char** environ;
@@ -232,6 +233,22 @@ void write_table(const SweepPlan& plan, const fs::path& dir, json rows, std::ost
       << ", " << (dir / "sweep.json").string() << "\n";
 }
 
+// The [[plot]] pictures of the written table.
+void make_plots(const SweepPlan& plan, const fs::path& dir, std::ostream& out) {
+  for (const SweepPlot& p : plan.plots) {
+    std::vector<std::string> args{(dir / "sweep.csv").string(), (dir / p.file).string(), "--x", p.x, "--y"};
+    args.insert(args.end(), p.y.begin(), p.y.end());
+    std::ostringstream scale;
+    scale << std::setprecision(17) << p.x_scale;
+    args.insert(args.end(), {"--x-scale", scale.str()});
+    if (!p.x_label.empty()) args.insert(args.end(), {"--x-label", p.x_label});
+    if (!p.title.empty()) args.insert(args.end(), {"--title", p.title});
+    if (!p.reference.empty())
+      args.insert(args.end(), {"--reference", p.reference.string(), "--reference-label", p.reference_label});
+    out << postprocess::run_plot_script("plot_sweep.py", args).message << "\n";
+  }
+}
+
 // Launched by mpirun (Open MPI's or a PMI launcher's environment)?
 bool launched_by_mpi() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
@@ -272,6 +289,7 @@ int run_sweep(const SweepOptions& opt, std::ostream& out, std::ostream& err) {
     fs::create_directories(opt.out);
     json rows = run_points(plan, opt, 0, 1, out);
     write_table(plan, opt.out, std::move(rows), out);
+    make_plots(plan, opt.out, out);
     return 0;
   }
   MPI_Init(nullptr, nullptr);
@@ -287,7 +305,10 @@ int run_sweep(const SweepOptions& opt, std::ostream& out, std::ostream& err) {
     json mine = run_points(plan, opt, rank, ranks, log);
     out << log.str();
     json rows = gather_rows(mine, rank, ranks);
-    if (rank == 0) write_table(plan, opt.out, std::move(rows), out);
+    if (rank == 0) {
+      write_table(plan, opt.out, std::move(rows), out);
+      make_plots(plan, opt.out, out);
+    }
   } catch (const std::exception& e) {
     err << "segwave sweep (rank " << rank << "): error: " << e.what() << "\n";
     MPI_Abort(MPI_COMM_WORLD, 1);
@@ -329,6 +350,35 @@ SweepPlan read_sweep(const fs::path& file) {
     plan.keys.push_back(key);
     lists.push_back(values);
   }
+  for (TomlTable t : root.tables("plot")) {
+    SweepPlot p;
+    if (t.require("file", p.file) &&
+        (p.file.find('/') != std::string::npos || p.file.size() < 5 || p.file.substr(p.file.size() - 4) != ".png"))
+      t.problem("file", "a PNG file name in the sweep's output directory (name.png)");
+    if (t.require("x", p.x) && std::find(plan.keys.begin(), plan.keys.end(), p.x) == plan.keys.end()) {
+      std::string swept;
+      for (const std::string& k : plan.keys) swept += (swept.empty() ? "" : ", ") + k;
+      t.problem("x", "not a swept key (swept: " + swept + ")");
+    }
+    if (t.require("y", p.y)) {
+      if (p.y.empty()) t.problem("y", "no figures");
+      for (const std::string& f : p.y)
+        if (!valid_key(f)) t.problem("y", "\"" + f + "\" is not a (dotted) summary key");
+        else if (!plan.figures.empty() && std::find(plan.figures.begin(), plan.figures.end(), f) == plan.figures.end())
+          t.problem("y", "\"" + f + "\" is not one of the sweep's figures");
+    }
+    t.read("x_scale", p.x_scale, Bounds::any());
+    if (p.x_scale == 0) t.problem("x_scale", "must not be 0");
+    t.read("x_label", p.x_label);
+    t.read("title", p.title);
+    std::string reference;
+    if (t.read("reference", reference)) {
+      p.reference = (fs::absolute(file).parent_path() / reference).lexically_normal();
+      if (!fs::is_regular_file(p.reference)) t.problem("reference", "no file " + p.reference.string());
+    }
+    t.read("reference_label", p.reference_label);
+    plan.plots.push_back(std::move(p));
+  }
   if (combine == "zip")
     for (std::size_t p = 1; p < lists.size(); ++p)
       if (!lists[p].empty() && !lists[0].empty() && lists[p].size() != lists[0].size())
@@ -366,6 +416,7 @@ Subcommand add_sweep_command(CLI::App& parent) {
       "  mpirun -n 4 segwave sweep sweep.toml --out dir     (points spread over the ranks)\n"
       "sweep.toml: base = \"case.toml\", set = [\"key=value\", ...], combine = \"product\" | \"zip\",\n"
       "figures = [\"lift_coefficient\", ...], [[parameter]] key = \"body.alpha_deg\", values = [0.0, 2.0].\n"
+      "[[plot]] file = \"cl.png\", x = \"body.alpha_deg\", y = [\"lift_coefficient\"] (optional: reference = \"ref.csv\").\n"
       "Writes dir/point_<k>/ (the run, log.txt, status.json), dir/sweep.csv and dir/sweep.json.");
   sub->add_option("sweep", opt->file, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
   sub->add_option("--out", opt->out, "output directory")->required();

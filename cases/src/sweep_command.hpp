@@ -13,6 +13,13 @@
 /// Under MPI (`mpirun -n K segwave sweep ...`, detected from the launcher's environment),
 /// rank r runs the points k with k mod K = r, N at a time, and rank 0 gathers the rows
 /// (MPI_Gatherv) and writes the table; without a launcher the sweep runs alone.
+///
+/// [[plot]] tables make pictures of the table once it is written (postprocess/scripts/
+/// plot_sweep.py through postprocess::run_plot_script; skipped with a message without
+/// matplotlib): file (a PNG name in DIR), x (a swept key), y (figures, one panel each), and
+/// optionally x_scale (x is multiplied by it), x_label, title, reference (a CSV relative to
+/// the sweep file with columns named as x and the figures, drawn as a line: e.g. linear
+/// theory) and reference_label.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +28,16 @@
 
 namespace segwave::app {
 
+struct SweepPlot {
+  std::string file;                    ///< PNG name in the sweep's output directory
+  std::string x;                       ///< a swept key
+  std::vector<std::string> y;          ///< figures, one panel each
+  double x_scale = 1.0;
+  std::string x_label, title;
+  std::filesystem::path reference;     ///< absolute; empty: none
+  std::string reference_label = "reference";
+};
+
 struct SweepPlan {
   std::filesystem::path file;               ///< the sweep file
   std::filesystem::path base;               ///< the base case (absolute)
@@ -28,6 +45,7 @@ struct SweepPlan {
   std::vector<std::string> keys;            ///< the swept case keys, in order
   std::vector<std::vector<std::string>> points;  ///< per point, one TOML value per key
   std::vector<std::string> figures;         ///< summary keys (dotted into objects); empty: every number but timings
+  std::vector<SweepPlot> plots;             ///< [[plot]] tables
 };
 
 /// Reads and checks a sweep file (every problem with file:line and key, InputError).

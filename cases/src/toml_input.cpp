@@ -686,7 +686,31 @@ Problem side_ref_of(const toml::node& n, int n_segments, grid::SideRef& ref) {
   return std::nullopt;
 }
 
+// A role name's sides (appended to `out`).
+Problem role_sides_of(const toml::node& n, const SideRoles& roles, std::vector<grid::SideRef>& out) {
+  const std::string name = n.as_string()->get();
+  std::string all;
+  for (std::string_view r : side_role_names) all += (all.empty() ? "" : ", ") + std::string(r);
+  if (std::find(side_role_names.begin(), side_role_names.end(), name) == side_role_names.end())
+    return "unknown role (roles: " + all + ")";
+  const auto it = roles.sides.find(name);
+  if (it == roles.sides.end() || it->second.empty())
+    return "the grid has no " + name + " sides (" +
+           (roles.known().empty() ? std::string("it names none: name them in [grid.roles] or give [segment, \"side\"] pairs")
+                                  : "roles from " + roles.origin + ": " + roles.known()) +
+           ")";
+  out.insert(out.end(), it->second.begin(), it->second.end());
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::string SideRoles::known() const {
+  std::string t;
+  for (std::string_view r : side_role_names)
+    if (const auto it = sides.find(r); it != sides.end() && !it->second.empty()) t += (t.empty() ? "" : ", ") + std::string(r);
+  return t;
+}
 
 template <class T, class Check>
 bool TomlTable::read_one(std::string_view key, T& value, Check check) {
@@ -816,6 +840,41 @@ bool TomlTable::read(std::string_view key, grid::SideRef& value, int n_segments)
 bool TomlTable::read(std::string_view key, std::vector<grid::SideRef>& values, int n_segments) {
   return read_array(key, values, "a list of [segment, \"side\"] pairs",
                     [&](const toml::node& n, grid::SideRef& r) { return side_ref_of(n, n_segments, r); });
+}
+
+bool TomlTable::read(std::string_view key, std::vector<grid::SideRef>& values, int n_segments, const SideRoles& roles) {
+  const toml::node* n = get(key);
+  if (!n) return false;
+  const std::string name = child(path_, key);
+  std::vector<grid::SideRef> out;
+  if (n->is_string()) {
+    if (Problem bad = role_sides_of(*n, roles, out)) {
+      state_->add(n, name + " = " + value_text(*n) + ": " + *bad);
+      return false;
+    }
+    values = std::move(out);
+    return true;
+  }
+  const auto* a = n->as_array();
+  if (!a) {
+    state_->add(n, name + " = " + value_text(*n) + ": expected a role name or a list of [segment, \"side\"] pairs and role names, found " +
+                       type_text(*n));
+    return false;
+  }
+  bool ok = true;
+  for (std::size_t k = 0; k < a->size(); ++k) {
+    const toml::node& e = *a->get(k);
+    grid::SideRef r;
+    Problem bad = e.is_string() ? role_sides_of(e, roles, out) : side_ref_of(e, n_segments, r);
+    if (bad) {
+      state_->add(&e, name + "[" + std::to_string(k + 1) + "] = " + value_text(e) + ": " + *bad);
+      ok = false;
+    } else if (!e.is_string()) {
+      out.push_back(r);
+    }
+  }
+  if (ok) values = std::move(out);
+  return ok;
 }
 
 std::optional<TomlTable> TomlTable::table(std::string_view key, bool required) {

@@ -31,8 +31,11 @@
 /// outside these rules (non-ASCII bytes where it looks for whitespace, "[&", "[+", a
 /// non-ASCII character after a line-ending backslash); the fuzz target toml_input runs
 /// the parser behind this guard under the sanitizers.
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <initializer_list>
 #include <limits>
 #include <memory>
@@ -109,6 +112,20 @@ inline bool all_passed(std::initializer_list<bool> checks) {
 
 class TomlDocument;
 
+/// The roles a case can name sides by, in this order in messages.
+inline constexpr std::array<std::string_view, 6> side_role_names{"free_surface", "body",    "wake",
+                                                                 "inflow",       "outflow", "bottom"};
+
+/// The sides of a case's grid by role (the names of side_role_names): the roles the grid
+/// knows, each with its sides in order (0-based segments), and where they come from for
+/// messages ("[body_grid]", "[grid.roles]"; "" when the grid names none).
+struct SideRoles {
+  std::map<std::string, std::vector<grid::SideRef>, std::less<>> sides;
+  std::string origin;
+  /// The roles with sides, comma-separated in side_role_names order ("" if none).
+  std::string known() const;
+};
+
 /// One table of a TomlDocument (a [table], an element of [[tables]] or an inline table).
 /// A light handle: valid while its document lives.
 class TomlTable {
@@ -155,6 +172,11 @@ class TomlTable {
   bool read(std::string_view key, grid::SideRef& value, int n_segments = 0);
   /// An array of side references [[segment, "side"], ...].
   bool read(std::string_view key, std::vector<grid::SideRef>& values, int n_segments = 0);
+  /// A side list that may name sides by role: one role name ("free_surface"), or an array
+  /// whose elements are [segment, "side"] pairs or role names; a role name stands for the
+  /// sides roles.sides holds for it, in order. A name not in side_role_names, or a role the
+  /// grid has no sides of, is a problem that lists what is allowed.
+  bool read(std::string_view key, std::vector<grid::SideRef>& values, int n_segments, const SideRoles& roles);
 
   /// Required keys: as read(), and an absent key is a problem.
   template <class T, class... Args>

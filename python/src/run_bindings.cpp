@@ -2,8 +2,10 @@
 // overrides), its outputs back as Python objects: the summary as a dict, the CSV outputs
 // (free-surface profile, force history, step history, body surface) as dicts of NumPy
 // columns, and the run's progress lines through a callback.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <streambuf>
 
@@ -39,7 +41,8 @@ py::object csv_columns(const fs::path& file) {
 }
 
 // The run's standard error: kept whole, and each progress line ('\r' or '\n' ended) handed
-// to the callback as {"text": line}.
+// to the callback as {"text": line}, with "time" (s), "step" and "steps" for a free-surface
+// run's line ("t = 0.123 s  step 4/100 ...").
 class ProgressBuffer : public std::streambuf {
  public:
   explicit ProgressBuffer(const Progress& progress) : progress_(progress) {}
@@ -54,6 +57,13 @@ class ProgressBuffer : public std::streambuf {
       if (!line_.empty()) {
         py::dict info;
         info["text"] = line_;
+        double time = 0.0;
+        long step = 0, steps = 0;
+        if (std::sscanf(line_.c_str(), "t = %lf s step %ld/%ld", &time, &step, &steps) == 3) {
+          info["time"] = time;
+          info["step"] = step;
+          info["steps"] = steps;
+        }
         line_.clear();
         progress_(info);
       }
@@ -69,7 +79,7 @@ class ProgressBuffer : public std::streambuf {
 };
 
 py::dict run_case(const std::string& case_file, const std::string& out, const std::vector<std::string>& set,
-                  bool vtk, const std::string& resume, const py::object& progress_callback) {
+                  bool vtk, const std::string& resume, const py::object& progress_callback, double progress_every) {
   std::vector<std::string> args{"run", case_file, "--out", out};
   for (const std::string& s : set) {
     args.push_back("--set");
@@ -77,6 +87,9 @@ py::dict run_case(const std::string& case_file, const std::string& out, const st
   }
   if (!vtk) args.push_back("--no-vtk");
   if (!resume.empty()) args.insert(args.end(), {"--resume", resume});
+  std::ostringstream every;
+  every << std::setprecision(17) << progress_every;
+  args.insert(args.end(), {"--progress-every", every.str()});
   const Progress progress(progress_callback);
   ProgressBuffer buffer(progress);
   std::ostream err(&buffer);
@@ -103,13 +116,15 @@ py::dict run_case(const std::string& case_file, const std::string& out, const st
 void bind_run(py::module_& m) {
   m.def("run_case", &run_case, py::arg("case_file"), py::arg("out"), py::arg("set") = std::vector<std::string>{},
         py::arg("vtk") = true, py::arg("resume") = std::string(), py::arg("progress") = py::none(),
+        py::arg("progress_every") = 1.0,
         "Runs a steady or free-surface case as `segwave run case_file --out out --set ...` does\n"
         "(set: overrides 'dotted.key=value', checked as the file is; the effective case goes to\n"
         "out/case.toml). Returns a dict: summary (summary.json), profile (free_surface.csv: time,\n"
         "x, eta, phi_s), forces (forces.csv), history (history.csv), surface (surface.csv of a\n"
         "steady body), each a dict of NumPy columns or None, and log (the run's output).\n"
-        "progress(info) gets each progress line as info['text']; raises segwave.Error with the\n"
-        "messages if the run fails.");
+        "progress(info) gets each progress line as info['text'] (a free-surface run's also as\n"
+        "info['time'], info['step'], info['steps']), at most every progress_every seconds (0: after\n"
+        "every step) and at the end; raises segwave.Error with the messages if the run fails.");
 }
 
 }  // namespace segwave::python

@@ -56,3 +56,28 @@ def test_a_bad_override_raises_with_the_message(out_dir):
     with pytest.raises(segwave.Error, match=r"--set:1: stream\.speed = \"fast\": expected a number"):
         segwave.run_case(str(NACA), str(out_dir / "bad"), set=['stream.speed="fast"'])
     assert not (out_dir / "bad").exists()
+
+
+def test_progress_callback_sees_every_step_in_order(out_dir):
+    # progress_every=0: one progress line per step, so the callback's count is the run's
+    # step count, the steps 1..N in order with increasing times, the last one N/N.
+    seen = []
+    tank = SOURCE_DIR / "cases" / "standing_wave_tank" / "standing_wave_tank.toml"
+    r = segwave.run_case(str(tank), str(out_dir / "tank"), set=["free_surface.end_time=0.1"], vtk=False,
+                         progress=seen.append, progress_every=0)
+    steps = r["summary"]["steps"]
+    assert steps == 9  # ceil(0.1 / 0.0113)
+    assert len(seen) == steps
+    assert [info["step"] for info in seen] == list(range(1, steps + 1))
+    assert all(info["steps"] == steps for info in seen)
+    times = [info["time"] for info in seen]
+    assert all(b > a for a, b in zip(times, times[1:]))
+    assert math.isclose(times[-1], r["summary"]["time"], abs_tol=5e-4)  # printed to 1 ms
+    assert seen[-1]["text"].startswith("t = 0.102 s  step 9/9")
+    # The default (at most once a second, and at the end): the last line, 9/9, comes once.
+    seen.clear()
+    segwave.run_case(str(tank), str(out_dir / "tank_default"), set=["free_surface.end_time=0.1"], vtk=False,
+                     progress=seen.append)
+    assert 1 <= len(seen) <= steps
+    assert seen[-1]["step"] == steps
+    assert [info["step"] for info in seen] == sorted({info["step"] for info in seen})

@@ -144,3 +144,27 @@ TEST(Sweep, BadSweepFilesAreRefusedWholeAndWriteNothing) {
                                "plot[1].file = \"cl.svg\": a PNG file name", "plot[1].x = \"body.speed\": not a swept key (swept: body.alpha_deg, stream.speed, stream..speed)"})
     EXPECT_NE(err.find(expected), std::string::npos) << expected << "\n" << err;
 }
+
+// cases/foil_depth_sweep cut down (cut_down.toml): Duncan's foil at h/c = 1.034 and 2.0 from
+// an impulsive start to t = 2 s, two at a time. The waves fall with depth: the final crest-to-
+// trough height at h/c = 2 is below a quarter of that at h/c = 1.034 (0.135 measured; the
+// steady trains of the full sweep and linear theory, exp(-k0 dh) = 0.05, fall faster still).
+TEST(Sweep, FoilDepthCutDownWavesFallWithDepth) {
+  const fs::path dir = fresh_dir("foil_depth");
+  const fs::path file = fs::path(SEGWAVE_SOURCE_DIR) / "cases" / "foil_depth_sweep" / "cut_down.toml";
+  std::string out, err;
+  ASSERT_EQ(sweep({file.string(), "--out", (dir / "out").string(), "-j", "2"}, &out, &err), 0) << err;
+  std::ifstream in(dir / "out" / "sweep.json");
+  const auto table = nlohmann::json::parse(in);
+  ASSERT_EQ(table["points"].size(), 2u);
+  for (const auto& p : table["points"]) ASSERT_EQ(p["exit"], 0) << p.dump();
+  const auto& shallow = table["points"][0], &deep = table["points"][1];
+  EXPECT_EQ(shallow["parameters"]["body_grid.depth"], 0.21);
+  EXPECT_EQ(deep["parameters"]["body_grid.depth"], 0.406);
+  const double h_shallow = shallow["figures"]["wave_height"], h_deep = deep["figures"]["wave_height"];
+  EXPECT_GT(h_shallow, 0.0);
+  EXPECT_GT(h_deep, 0.0);
+  EXPECT_LT(h_deep, 0.25 * h_shallow) << h_shallow << " " << h_deep;
+  // Both ran the same steps (the time step depends on the stations and U only).
+  EXPECT_EQ(shallow["figures"]["steps"], deep["figures"]["steps"]);
+}

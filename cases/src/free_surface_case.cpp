@@ -70,6 +70,7 @@ void read_grid_table(TomlTable& gt, const fs::path& file, TomlDocument& doc, Fre
   if (auto rt = gt.table("roles")) c.roles = read_side_roles(*rt, c.spec);
   const auto sides = [&](std::string_view key, std::string_view role, std::vector<grid::SideRef>& to) {
     if (gt.has(key)) return gt.read(key, to, n, c.roles);
+    gt.allow(key);  // named in the list of allowed keys
     const auto it = c.roles.sides.find(role);
     if (it == c.roles.sides.end()) return false;
     to = it->second;

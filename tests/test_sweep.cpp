@@ -44,7 +44,8 @@ fs::path write_sweep(const fs::path& dir) {
                          "[[parameter]]\nkey = \"body.alpha_deg\"\nvalues = [0.0, 2.0, 4.0]\n"
                          "[[parameter]]\nkey = \"stream.speed\"\nvalues = [1.0, 2]\n"
                          "[[plot]]\nfile = \"lift.png\"\nx = \"body.alpha_deg\"\ny = [\"lift_coefficient\", \"circulation\"]\n"
-                         "x_label = \"alpha (deg)\"\nreference = \"thin_airfoil.csv\"\nreference_label = \"2 pi alpha\"\n";
+                         "x_label = \"alpha (deg)\"\nreference = \"thin_airfoil.csv\"\nreference_label = \"2 pi alpha\"\n"
+                         "log_y = [\"lift_coefficient\"]\n";
   std::ofstream(dir / "thin_airfoil.csv") << "body.alpha_deg,lift_coefficient\n0,0\n4,0.43864908449286\n";
   return file;
 }
@@ -134,14 +135,15 @@ TEST(Sweep, BadSweepFilesAreRefusedWholeAndWriteNothing) {
                                      "[[parameter]]\nkey = \"body.alpha_deg\"\nvalues = [1.0, 2.0]\n"
                                      "[[parameter]]\nkey = \"stream.speed\"\nvalues = [1.0, [2.0]]\n"
                                      "[[parameter]]\nkey = \"stream..speed\"\nvalues = [1.0]\n"
-                                     "[[plot]]\nfile = \"cl.svg\"\nx = \"body.speed\"\ny = [\"cl\"]\n";
+                                     "[[plot]]\nfile = \"cl.svg\"\nx = \"body.speed\"\ny = [\"cl\"]\nlog_y = [\"cd\"]\n";
   std::string out, err;
   EXPECT_EQ(sweep({(dir / "bad.toml").string(), "--out", (dir / "out").string()}, &out, &err), 1);
   EXPECT_FALSE(fs::exists(dir / "out"));
   for (const char* expected : {"bad.toml:1: base", "no case file", "figure = [\"cl\"]: unknown key",
                                "parameter[2].values[2] = [2]: expected a number, a string or true/false, found an array",
                                "stream..speed\": not a dotted case key", "needs lists of one length",
-                               "plot[1].file = \"cl.svg\": a PNG file name", "plot[1].x = \"body.speed\": not a swept key (swept: body.alpha_deg, stream.speed, stream..speed)"})
+                               "plot[1].file = \"cl.svg\": a PNG file name", "plot[1].x = \"body.speed\": not a swept key (swept: body.alpha_deg, stream.speed, stream..speed)",
+                               "plot[1].log_y = [\"cd\"]: \"cd\" is not one of y"})
     EXPECT_NE(err.find(expected), std::string::npos) << expected << "\n" << err;
 }
 

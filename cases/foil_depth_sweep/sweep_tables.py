@@ -10,6 +10,7 @@ usage: sweep_tables.py SWEEP_DIR --x KEY [--x-scale S] [--x-name NAME] [--refere
 """
 import argparse
 import csv
+import json
 import math
 import os
 
@@ -97,6 +98,8 @@ def main():
             t0, t1, h0, h1, spread = steadiness(d, speed)
         except (OSError, ValueError, KeyError):
             t0 = t1 = h0 = h1 = spread = math.nan
+        with open(os.path.join(d, "summary.json")) as fh:
+            t_end = json.load(fh)["time"]  # where a stopped run stopped
 
         def f(v, scale=1.0, digits=3):
             try:
@@ -109,10 +112,10 @@ def main():
         H = r.get("train.mean_height") if r["exit"] == "0" else None
         R = r.get("train.wave_resistance_per_rho") if r["exit"] == "0" else None
         CL = r.get("last_quarter_mean.lift_coefficient") if r["exit"] == "0" else None
-        print(f"| {x * a.x_scale:.3g} | {status} | {t1:.2f} | {f(H, 1e3)} | {f(lin('train.mean_height'), 1e3)} | "
+        print(f"| {x * a.x_scale:.3g} | {status} | {t_end:.2f} | {f(H, 1e3)} | {f(lin('train.mean_height'), 1e3)} | "
               f"{f(R, 1e4)} | {f(lin('train.wave_resistance_per_rho'), 1e4)} | {f(CL)} | "
               f"{f(lin('last_quarter_mean.lift_coefficient'))} | "
-              f"{f(h1, 1e3) if r['exit'] == '0' else '-'} | {f(h0, 1e3) if r['exit'] == '0' else '-'} (t = {t0:.1f} s) | "
+              f"{f(h1, 1e3) if r['exit'] == '0' else '-'} | {f'{f(h0, 1e3)} (t = {t0:.1f} s)' if r['exit'] == '0' else '-'} | "
               f"{f(spread if r['exit'] == '0' else None, 1, 2)} |")
 
 

@@ -245,6 +245,10 @@ void make_plots(const SweepPlan& plan, const fs::path& dir, std::ostream& out) {
     if (!p.title.empty()) args.insert(args.end(), {"--title", p.title});
     if (!p.reference.empty())
       args.insert(args.end(), {"--reference", p.reference.string(), "--reference-label", p.reference_label});
+    if (!p.log_y.empty()) {
+      args.push_back("--log-y");
+      args.insert(args.end(), p.log_y.begin(), p.log_y.end());
+    }
     out << postprocess::run_plot_script("plot_sweep.py", args).message << "\n";
   }
 }
@@ -377,6 +381,9 @@ SweepPlan read_sweep(const fs::path& file) {
       if (!fs::is_regular_file(p.reference)) t.problem("reference", "no file " + p.reference.string());
     }
     t.read("reference_label", p.reference_label);
+    if (t.read("log_y", p.log_y))
+      for (const std::string& f : p.log_y)
+        if (std::find(p.y.begin(), p.y.end(), f) == p.y.end()) t.problem("log_y", "\"" + f + "\" is not one of y");
     plan.plots.push_back(std::move(p));
   }
   if (combine == "zip")

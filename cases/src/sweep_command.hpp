@@ -19,7 +19,7 @@
 /// matplotlib): file (a PNG name in DIR), x (a swept key), y (figures, one panel each), and
 /// optionally x_scale (x is multiplied by it), x_label, title, reference (a CSV relative to
 /// the sweep file with columns named as x and the figures, drawn as a line: e.g. linear
-/// theory) and reference_label.
+/// theory), reference_label and log_y (figures drawn on a logarithmic axis).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -36,6 +36,7 @@ struct SweepPlot {
   std::string x_label, title;
   std::filesystem::path reference;     ///< absolute; empty: none
   std::string reference_label = "reference";
+  std::vector<std::string> log_y;      ///< figures on a logarithmic axis
 };
 
 struct SweepPlan {

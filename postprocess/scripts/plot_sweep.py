@@ -5,7 +5,7 @@ from a CSV with columns of the same names.
 
 usage: plot_sweep.py sweep.csv out.png --x KEY --y FIGURE [FIGURE ...]
                      [--x-scale S] [--x-label TEXT] [--title TEXT]
-                     [--reference ref.csv] [--reference-label TEXT]
+                     [--reference ref.csv] [--reference-label TEXT] [--log-y FIGURE ...]
 """
 import argparse
 import csv
@@ -42,6 +42,7 @@ def main():
     p.add_argument("--title", default="")
     p.add_argument("--reference", default="")
     p.add_argument("--reference-label", default="reference")
+    p.add_argument("--log-y", nargs="+", default=[], help="figures drawn on a logarithmic axis")
     a = p.parse_args()
     rows = [r for r in read(a.table) if r.get("exit") == "0"]
     if not rows:
@@ -61,6 +62,8 @@ def main():
             ax.plot([x for x, _ in line], [y for _, y in line], "b-", lw=1, label=a.reference_label)
         ax.plot([x for x, _ in pts], [y for _, y in pts], "ko-", ms=4, lw=0.8, label="segwave")
         ax.set_ylabel(name)
+        if name in a.log_y:
+            ax.set_yscale("log")
         ax.grid(alpha=0.3)
         if ref:
             ax.legend(fontsize=8)

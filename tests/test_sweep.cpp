@@ -147,17 +147,22 @@ TEST(Sweep, BadSweepFilesAreRefusedWholeAndWriteNothing) {
     EXPECT_NE(err.find(expected), std::string::npos) << expected << "\n" << err;
 }
 
+// The table of cases/<name>/cut_down.toml swept two at a time (empty if the sweep failed).
+nlohmann::json cut_down_sweep(const std::string& name) {
+  const fs::path dir = fresh_dir(name);
+  const fs::path file = fs::path(SEGWAVE_SOURCE_DIR) / "cases" / name / "cut_down.toml";
+  std::string out, err;
+  EXPECT_EQ(sweep({file.string(), "--out", (dir / "out").string(), "-j", "2"}, &out, &err), 0) << err;
+  std::ifstream in(dir / "out" / "sweep.json");
+  return in ? nlohmann::json::parse(in) : nlohmann::json{{"points", nlohmann::json::array()}};
+}
+
 // cases/foil_depth_sweep cut down (cut_down.toml): Duncan's foil at h/c = 1.034 and 2.0 from
 // an impulsive start to t = 2 s, two at a time. The waves fall with depth: the final crest-to-
 // trough height at h/c = 2 is below a quarter of that at h/c = 1.034 (0.135 measured; the
 // steady trains of the full sweep and linear theory, exp(-k0 dh) = 0.05, fall faster still).
 TEST(Sweep, FoilDepthCutDownWavesFallWithDepth) {
-  const fs::path dir = fresh_dir("foil_depth");
-  const fs::path file = fs::path(SEGWAVE_SOURCE_DIR) / "cases" / "foil_depth_sweep" / "cut_down.toml";
-  std::string out, err;
-  ASSERT_EQ(sweep({file.string(), "--out", (dir / "out").string(), "-j", "2"}, &out, &err), 0) << err;
-  std::ifstream in(dir / "out" / "sweep.json");
-  const auto table = nlohmann::json::parse(in);
+  const nlohmann::json table = cut_down_sweep("foil_depth_sweep");
   ASSERT_EQ(table["points"].size(), 2u);
   for (const auto& p : table["points"]) ASSERT_EQ(p["exit"], 0) << p.dump();
   const auto& shallow = table["points"][0], &deep = table["points"][1];
@@ -169,4 +174,20 @@ TEST(Sweep, FoilDepthCutDownWavesFallWithDepth) {
   EXPECT_LT(h_deep, 0.25 * h_shallow) << h_shallow << " " << h_deep;
   // Both ran the same steps (the time step depends on the stations and U only).
   EXPECT_EQ(shallow["figures"]["steps"], deep["figures"]["steps"]);
+}
+
+// cases/foil_froude_sweep cut down (cut_down.toml): Duncan's foil at h/c = 1.034, F = 0.5 and
+// 1.0, from an impulsive start to t = 2 s, two at a time. The waves grow with the speed (the
+// final surface's height more than doubles; 4.3 times measured), and at F = 1.0 the pressure
+// drag over 1.5 < t < 2 s is the wave resistance of linear theory (R / rho = 4.570e-3 m^3/s^2,
+// cases/linear_reference/wave_resistance.csv) within 10 % (+3.1 % measured; the full sweep's
+// steady pressure drag is -1.0 % from it and its train's energy flux +1.9 %).
+TEST(Sweep, FoilFroudeCutDownWaveResistanceAgainstLinearTheory) {
+  const nlohmann::json table = cut_down_sweep("foil_froude_sweep");
+  ASSERT_EQ(table["points"].size(), 2u);
+  for (const auto& p : table["points"]) ASSERT_EQ(p["exit"], 0) << p.dump();
+  const auto &slow = table["points"][0]["figures"], &fast = table["points"][1]["figures"];
+  EXPECT_GT(fast["wave_height"].get<double>(), 2.0 * slow["wave_height"].get<double>());
+  const double linear_resistance = 4.569856457e-3;  // R / rho at F = 1.0
+  EXPECT_NEAR(fast["last_quarter_mean.drag_per_rho"].get<double>() / linear_resistance, 1.0, 0.10);
 }

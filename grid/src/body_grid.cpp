@@ -204,7 +204,8 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
     double width, centre;
   };
   auto middle = [&](double half) {
-    Middle m{sec.sigma_at_chord_fraction(0.5 - half, true), sec.sigma_at_chord_fraction(0.5 + half, true), 0, 0, 0};
+    Middle m{sec.sigma_at_chord_fraction(0.5 - half, FoilSurface::Upper),
+            sec.sigma_at_chord_fraction(0.5 + half, FoilSurface::Upper), 0, 0, 0};
     const Point a0 = sec.at(m.s_from), a1 = sec.at(m.s_to);
     m.width = std::abs(a1.x - a0.x);
     m.centre = 0.5 * (a0.x + a1.x);
@@ -217,7 +218,8 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
   Middle um = middle(half);
   while (half > 0.02 && (um.s_to - um.s_from) / um.n > kMiddleSpacing * mean_spacing) um = middle(half *= 0.95);
   const double s_uf = um.s_from, s_ut = um.s_to;
-  const double s_lf = sec.sigma_at_chord_fraction(0.5 - half, false), s_lt = sec.sigma_at_chord_fraction(0.5 + half, false);
+  const double s_lf = sec.sigma_at_chord_fraction(0.5 - half, FoilSurface::Lower);
+  const double s_lt = sec.sigma_at_chord_fraction(0.5 + half, FoilSurface::Lower);
   const int n_mid = um.n;
   const double x_centre = um.centre;
   d.left = static_cast<int>(std::lround((x_centre - x0) / dx - 0.5 * n_mid));

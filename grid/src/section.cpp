@@ -169,8 +169,9 @@ double PlacedSection::chord_fraction(Point p) const {
   return ((p.x - le_.x) * (te_.x - le_.x) + (p.y - le_.y) * (te_.y - le_.y)) / (chord_ * chord_);
 }
 
-double PlacedSection::sigma_at_chord_fraction(double x, bool upper) const {
+double PlacedSection::sigma_at_chord_fraction(double x, FoilSurface surface) const {
   SEGWAVE_REQUIRE(x > 0.0 && x < 1.0, label_ << ": chord fraction " << x << " outside (0, 1)");
+  const bool upper = surface == FoilSurface::Upper;
   // Lower surface: sigma in [0, sigma_le], the fraction falls from 1 to 0; upper: rises.
   double lo = upper ? sigma_le_ : 0.0, hi = upper ? length_ : sigma_le_;
   for (int it = 0; it < 200 && hi - lo > 1e-14 * length_; ++it) {

@@ -64,9 +64,9 @@ class PlacedSection {
   /// Chord fraction of a point: its projection on the chord line, 0 at the leading edge, 1 at
   /// the trailing edge.
   double chord_fraction(Point p) const;
-  /// sigma of the point of the lower (upper = false) or upper surface at chord fraction x in
-  /// (0, 1) (bisection on the monotone chord fraction of that surface).
-  double sigma_at_chord_fraction(double x, bool upper) const;
+  /// sigma of the point of the given surface at chord fraction x in (0, 1) (bisection on the
+  /// monotone chord fraction of that surface; the lower surface is [0, leading_edge()]).
+  double sigma_at_chord_fraction(double x, FoilSurface surface) const;
   /// The section as a closed polyline of n points at equal steps of sigma from the trailing
   /// edge (clockwise): fine samples for the marching directions of near-body layers.
   std::vector<Point> polyline(int n) const;

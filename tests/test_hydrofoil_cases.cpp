@@ -1,7 +1,8 @@
 // The lifting free-surface cases in cut-down form: the
 // translating hydrofoil (the INMESH report's Figure 8) and Duncan's (1983) hydrofoil, both on the coarse
 // level of the Duncan resolution study (the body grid's level 0: 0.04 m surface spacing, 96
-// body points, 7 220 points), and resuming a lifting run from its checkpoint.
+// body points, 7 220 points), Duncan's foil three chords deep against linear theory (level 0
+// of cases/deep_foil), and resuming a lifting run from its checkpoint.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -146,4 +147,29 @@ TEST(DuncanCase, CutDownRunAgainstTheMeasuredProfile) {
   EXPECT_LT(std::abs(tr), 0.15);
   EXPECT_LT(std::abs(h / h_measured - 1), 0.25);
   EXPECT_TRUE(fs::exists(dir / "run" / "duncan_profile.csv"));
+}
+
+TEST(DeepFoilCase, CutDownLiftWithinOnePercentOfLinearTheory) {
+  // Duncan's foil three chords deep (cases/deep_foil) on level 0 of its grid (0.04 m surface
+  // spacing, 96 body points), to 8 s as the full case: the lift, the mean over 6 to 8 s,
+  // within 1 % of linear free-surface theory (segwave linear: 0.6212 +- 3e-5). The level-0
+  // run gives 0.6166 (-0.74 %), the full case (level 1) 0.6177 (-0.57 %); with the bottom of
+  // the Duncan case (1.5 m) the lift is 0.7 % lower (README.md).
+  const fs::path dir = fresh("deep_foil");
+  const fs::path file = case_harness::case_variant(cases / "deep_foil" / "deep_foil.toml", dir, "deep_foil_level0.toml",
+                                                   {{"level = ", "level = 0"}, {"output_every = ", "output_every = 400"}});
+  std::string err;
+  ASSERT_EQ(run({"run", file.string(), "--out", (dir / "run").string()}, &err), 0) << err;
+  const auto rows = read_forces(dir / "run" / "forces.csv");
+  double sum = 0;
+  int n = 0;
+  for (const ForceRow& r : rows)
+    if (r.time >= 6.0) sum += r.cl, ++n;
+  ASSERT_GT(n, 50);
+  const double cl = sum / n, linear = 0.6212;
+  std::printf("deep foil, level 0: C_L %.5f (6 to 8 s), %+.2f %% of linear theory\n", cl, 100 * (cl / linear - 1));
+  EXPECT_LT(std::abs(cl / linear - 1), 0.01);
+  // The summary's last-quarter mean is the same mean.
+  const auto j = case_harness::read_summary(dir / "run");
+  EXPECT_NEAR(j["last_quarter_mean"]["lift_coefficient"].get<double>(), cl, 5e-5);
 }

@@ -57,6 +57,11 @@ BadInput resume(std::string name, std::string input, std::vector<std::string> ex
           std::move(expect)};
 }
 
+// `segwave body-grid <input> --out <out>`.
+BadInput body_grid(std::string name, std::string input, std::vector<std::string> expect) {
+  return {std::move(name), std::move(input), {"body-grid", "{in}", "--out", "{out}"}, std::move(expect)};
+}
+
 // `segwave linear <input> --out <out>`.
 BadInput linear(std::string name, std::string input, std::vector<std::string> expect) {
   return {std::move(name), std::move(input), {"linear", "{in}", "--out", "{out}"}, std::move(expect)};
@@ -128,6 +133,12 @@ std::vector<BadInput> rows() {
       run("fs_table_typo", "free_surface/table_typo.toml", {"{in}:5: [free_surfce]: unknown table (allowed at the top level: stream, grid, body, boundary, wake)"}),
       run("fs_beach_length_0", "free_surface/beach_length_0.toml", {"{in}:11: beach[1].end = 1: equals start (a beach has a length)"}),
       run("fs_reference_kind", "free_surface/reference_kind.toml", {"{in}:10: reference.kind = \"standing\": must be one of \"standing_wave\", \"cylinder\", \"duncan\""}),
+      run("fs_body_grid_too_shallow", "free_surface/body_grid_too_shallow.toml", {"{in}: [body_grid]: the body's top is 0.03298 below the surface: with near-body layers of 0.008245 the top block would be 0.02473 high, less than the surface spacing 0.04: deepen the body or refine surface_spacing"}),
+      // Body grids from parameters (grid/src/body_grid.cpp, cases/src/body_grid_input.cpp): a parameter set that cannot be gridded
+      body_grid("body_grid_above_surface", "body_grid/above_surface.toml", {"{in}: 1 problem", "[body_grid]: NACA 0012 reaches y = 0.01202, above the still surface (depth 0.005 for chord 0.203 at 5 deg)"}),
+      body_grid("body_grid_thin_top_block", "body_grid/thin_top_block.toml", {"[body_grid]: the body's top is 0.03298 below the surface", "deepen the body or refine surface_spacing"}),
+      body_grid("body_grid_too_few_body_points", "body_grid/too_few_body_points.toml", {"[body_grid]: body_points = 26 leaves -76 intervals for the leading- and trailing-edge zones after the surfaces' middles (51 each, set by surface spacing 0.005): need >= 12"}),
+      body_grid("body_grid_unknown_key", "body_grid/unknown_key.toml", {"{in}:2: body_grid.body_point = 96: unknown key (allowed in [body_grid]: section, digits"}),
       // Steady cases (cases/src/run_command.cpp)
       run("steady_unknown_key", "steady/unknown_key.toml", {"{in}:10: body.chrod = 1: unknown key (allowed in [body]: section, digits"}),
       run("steady_speed_0", "steady/speed_0.toml", {"{in}:2: stream.speed = 0: must not be 0"}),

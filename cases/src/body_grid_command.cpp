@@ -6,6 +6,8 @@
 #include <iomanip>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -71,7 +73,19 @@ nlohmann::json figures(const grid::QualityFigures& q) {
 int run_body_grid(const BodyGridOptions& opt, std::ostream& out) {
   BodyGridParameters p = read_parameters(opt.input);
   if (opt.level >= 0) p.level = opt.level;
-  const grid::BodyGrid bg = grid::build_body_grid(p);
+  const grid::BodyGrid bg = [&] {
+    // A parameter set that cannot be gridded is named by the file and its table, as a case
+    // file's [body_grid] is.
+    try {
+      return grid::build_body_grid(p);
+    } catch (const InputError& e) {
+      std::vector<std::string> problems;
+      for (const std::string& m : e.problems()) problems.push_back("[body_grid]: " + m);
+      throw InputError(opt.input, std::move(problems));
+    } catch (const NumericalError& e) {
+      throw NumericalError(opt.input + ": [body_grid]: " + e.what());
+    }
+  }();
   const grid::GeneratedGrid& G = bg.grid;
   const grid::BodyGridLayout& lay = bg.layout;
   const grid::BodyGridQuality& q = bg.quality;

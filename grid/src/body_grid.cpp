@@ -30,6 +30,8 @@ constexpr double kFrontLowerShare = 0.4;              // of the lower leading-ed
 constexpr double kRearLowerShare = 0.15;              // of the lower trailing-edge zone below the cut
 constexpr double kNormalSmoothing = 1.0;              // half-width of the normals' smoothing per unit height
 constexpr int kNormalSamples = 8192;                  // polyline of the section for the marching directions
+constexpr int kMaxIterations = 1000;                  // elliptic iterations per level at most
+constexpr std::size_t kStallWindow = 100;             // a tenfold contraction over this many iterations, or a stall
 
 std::string fmt(double v) {
   std::ostringstream o;
@@ -498,7 +500,7 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
   // segment's first line is a level-0 line).
   GenerationOptions go;
   go.tolerance = 1e-9 * (x1 - x0);
-  go.max_iterations = 300;
+  go.max_iterations = kMaxIterations;
   Linking aux;
   Coordinates axy;
   for (int level = 0; level <= prm.level; ++level) {
@@ -530,6 +532,21 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
       barycentric_fill(next, known, nxy);
     }
     EllipticGenerator gen(next);
+    // A level whose iteration contracts slowly (0.955 per iteration on the deep foil's level
+    // 1 at 384 body points) may take hundreds of iterations; one that does not contract
+    // tenfold over kStallWindow iterations is stopped there, naming the stall.
+    std::vector<double> changes;
+    go.progress = [&changes, level](const IterationRecord& r) {
+      changes.push_back(r.max_change);
+      const std::size_t n = changes.size();
+      if (n > kStallWindow && !(changes[n - 1] < 0.1 * changes[n - 1 - kStallWindow])) {
+        std::ostringstream m;
+        m << "body grid: the elliptic generator stalls at level " << level << ": the largest point change is "
+          << changes[n - 1] << " after " << n << " iterations, " << changes[n - 1 - kStallWindow] << " "
+          << kStallWindow << " iterations before (less than tenfold smaller)";
+        throw NumericalError(m.str());
+      }
+    };
     G.generation = gen.generate(control_functions(aux_spec, next, nxy), nxy, go);
     if (!G.generation.converged) {
       std::ostringstream m;

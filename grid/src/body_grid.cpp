@@ -536,7 +536,8 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
     // 1 at 384 body points) may take hundreds of iterations; one that does not contract
     // tenfold over kStallWindow iterations is stopped there, naming the stall.
     std::vector<double> changes;
-    go.progress = [&changes, level](const IterationRecord& r) {
+    GenerationOptions level_options = go;
+    level_options.progress = [&changes, level](const IterationRecord& r) {
       changes.push_back(r.max_change);
       const std::size_t n = changes.size();
       if (n > kStallWindow && !(changes[n - 1] < 0.1 * changes[n - 1 - kStallWindow])) {
@@ -547,7 +548,7 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
         throw NumericalError(m.str());
       }
     };
-    G.generation = gen.generate(control_functions(aux_spec, next, nxy), nxy, go);
+    G.generation = gen.generate(control_functions(aux_spec, next, nxy), nxy, level_options);
     if (!G.generation.converged) {
       std::ostringstream m;
       m << "body grid: the elliptic generator did not converge at level " << level << " in "

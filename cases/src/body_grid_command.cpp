@@ -3,16 +3,18 @@
 // restart.sgw: `segwave plot DIR` draws it) and quality.json, and prints the sides' roles in
 // the case files' notation.
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "body_grid_input.hpp"
 #include "commands.hpp"
 #include "segment_blocks.hpp"
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/grid/body_grid.hpp"
 #include "segwave/grid/plot3d.hpp"
@@ -71,7 +73,19 @@ nlohmann::json figures(const grid::QualityFigures& q) {
 int run_body_grid(const BodyGridOptions& opt, std::ostream& out) {
   BodyGridParameters p = read_parameters(opt.input);
   if (opt.level >= 0) p.level = opt.level;
-  const grid::BodyGrid bg = grid::build_body_grid(p);
+  const grid::BodyGrid bg = [&] {
+    // A parameter set that cannot be gridded is named by the file and its table, as a case
+    // file's [body_grid] is.
+    try {
+      return grid::build_body_grid(p);
+    } catch (const InputError& e) {
+      std::vector<std::string> problems;
+      for (const std::string& m : e.problems()) problems.push_back("[body_grid]: " + m);
+      throw InputError(opt.input, std::move(problems));
+    } catch (const NumericalError& e) {
+      throw NumericalError(opt.input + ": [body_grid]: " + e.what());
+    }
+  }();
   const grid::GeneratedGrid& G = bg.grid;
   const grid::BodyGridLayout& lay = bg.layout;
   const grid::BodyGridQuality& q = bg.quality;
@@ -93,11 +107,7 @@ int run_body_grid(const BodyGridOptions& opt, std::ostream& out) {
 
   const fs::path dir(opt.out);
   fs::create_directories(dir);
-  {
-    std::ofstream deck(dir / "grid.inp");
-    deck << grid::body_grid_deck(bg);
-    SEGWAVE_REQUIRE(deck.good(), "error writing " << (dir / "grid.inp").string());
-  }
+  write_file_atomically(dir / "grid.inp", [&](std::ostream& f) { f << grid::body_grid_deck(bg); });
   grid::write_plot3d(dir / "grid.xyz", grid::grid_blocks(G.linking, G.xy));
   postprocess::write_vtm(dir, "grid", segment_blocks(G.linking, G.xy, "point_kind", [&G](int g) {
                            return g < 0 ? -1.0 : static_cast<double>(static_cast<int>(G.linking.kind(g)));
@@ -133,7 +143,7 @@ int run_body_grid(const BodyGridOptions& opt, std::ostream& out) {
   for (const auto& [name, sides] : {std::pair{"surface", &r.free_surface}, {"body", &r.body}, {"wake", &r.wake},
                                     {"inflow", &r.inflow}, {"outflow", &r.outflow}, {"bottom", &r.bottom}})
     for (const grid::SideRef& s : *sides) j["roles"][name].push_back({s.segment + 1, grid::side_name(s.side)});
-  std::ofstream(dir / "quality.json") << j.dump(2) << "\n";
+  write_file_atomically(dir / "quality.json", [&](std::ostream& f) { f << j.dump(2) << "\n"; });
   out << "wrote " << (dir / "grid.inp").string() << ", grid.xyz, grid.vtm, restart.sgw, quality.json\n";
   return 0;
 }

@@ -62,7 +62,8 @@ seeds() {
 for t in "${run[@]}"; do
   out=$build/runs/$t
   mkdir -p "$out/corpus" "$out/findings"
-  while read -r f; do cp "$f" "$out/corpus/seed_$(basename "$f")"; done < <(seeds "$t")
+  # Named by their path (the cases share names such as unknown_key.toml).
+  while read -r f; do rel=${f#"$root"/}; cp "$f" "$out/corpus/seed_${rel//\//_}"; done < <(seeds "$t")
   echo "== $t: $(ls "$out/corpus" | wc -l) corpus files, $2 s"
   (cd "$out" && nice -n 19 "$build/fuzz/fuzz_$t" -max_total_time="$2" -fork=1 -ignore_crashes=1 \
      -ignore_timeouts=1 -ignore_ooms=1 -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \

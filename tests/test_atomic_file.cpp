@@ -3,7 +3,6 @@
 // the reason, and leaves neither a truncated file nor a temporary behind.
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sched.h>
 #include <signal.h>
 #include <sys/mount.h>
 #include <sys/resource.h>
@@ -21,6 +20,7 @@
 #include <vector>
 
 #include "grid_fixtures.hpp"
+#include "mount_namespace.hpp"
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/grid/coordinates.hpp"
@@ -99,17 +99,8 @@ std::string in_child(const fs::path& dir, const std::string& mount_options, cons
     Report r;
     std::string setup;
     if (!mount_options.empty()) {
-      const uid_t uid = ::getuid();
-      const gid_t gid = ::getgid();
-      bool ok = ::unshare(CLONE_NEWNS) == 0;
-      if (!ok && uid != 0 && ::unshare(CLONE_NEWUSER | CLONE_NEWNS) == 0) {
-        std::ofstream("/proc/self/setgroups") << "deny";
-        std::ofstream("/proc/self/uid_map") << "0 " << uid << " 1";
-        std::ofstream("/proc/self/gid_map") << "0 " << gid << " 1";
-        ok = true;
-      }
-      ok = ok && ::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) == 0 &&
-           ::mount("tmpfs", dir.c_str(), "tmpfs", 0, mount_options.c_str()) == 0;
+      const bool ok = segwave::test::enter_private_mount_namespace() &&
+                      ::mount("tmpfs", dir.c_str(), "tmpfs", 0, mount_options.c_str()) == 0;
       if (!ok) setup = std::string("no tmpfs: ") + std::strerror(errno);
     }
     if (setup.empty()) {

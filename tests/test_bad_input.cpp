@@ -1,7 +1,9 @@
 // Bad input through the `segwave` program itself (a child process, so that an abort or an
 // uncaught exception is seen as such): every row runs the program on an input under
 // tests/bad_input/ and checks exit status 1, a message naming the file and line, key or
-// value, and that --out holds no file afterwards.
+// value, and that --out holds no file afterwards. Then an --out that cannot be written
+// (a directory without write permission, run as an unprivileged user when the test runs
+// as root; a read-only file system).
 //
 // Adding a case: put the input under tests/bad_input/<reader>/ and add a row to rows()
 // below. In the arguments and the expected fragments, {in} is the input's path, {data}
@@ -10,15 +12,21 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <grp.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "mount_namespace.hpp"
 
 extern char** environ;
 
@@ -137,9 +145,17 @@ std::vector<BadInput> rows() {
       run("steady_condition_unknown", "steady/condition_unknown.toml", {"{in}:24: boundary[2].condition = \"slip\": must be one of \"body\", \"wall\""}),
       {"steady_resume", "steady/resume_steady.toml", {"run", "{in}", "--resume", "{data}/checkpoint/other_case.txt", "--out", "{out}"}, {"{in}: --resume {data}/checkpoint/other_case.txt: a steady case (no [free_surface] table) has no checkpoint to continue from"}},
       // The linear reference's cases (cases/src/linear_command.cpp)
-      linear("linear_unknown_key", "linear/unknown_key.toml", {"{in}:8: body.radius_typo: unknown key (known: section, digits, chord, alpha_deg, radius, depth)"}),
-      linear("linear_depth_inf", "linear/depth_inf.toml", {"{in}:8: body.depth: inf (need a finite number)"}),
-      linear("linear_count_64_bit", "linear/count_64_bit.toml", {"{in}:15: panels.count: 4294967552 (does not fit an int)"}),
+      linear("linear_unknown_key", "linear/unknown_key.toml", {"{in}:8: body.radius_typo = 1: unknown key (allowed in [body]: section, digits, chord, alpha_deg, radius, depth)"}),
+      linear("linear_table_typo", "linear/table_typo.toml", {"{in}:16: [panel]: unknown table (allowed at the top level: body, stream, panels, elevation)"}),
+      linear("linear_speed_string", "linear/speed_string.toml", {"{in}:13: stream.speed = \"0.8\": expected a number in (0, 1000], found a string"}),
+      linear("linear_digits_integer", "linear/digits_integer.toml", {"{in}:7: body.digits = 12: expected a string, found an integer"}),
+      linear("linear_surface_unknown", "linear/surface_unknown.toml", {"{in}:15: stream.surface = \"wavy\": must be one of \"kelvin\", \"unbounded\", \"rigid_lid\", \"zero_potential\""}),
+      linear("linear_depth_inf", "linear/depth_inf.toml", {"{in}:8: body.depth = inf: must be a finite number in (0, 1e6]"}),
+      linear("linear_alpha_60", "linear/alpha_60.toml", {"{in}:9: body.alpha_deg = 60: must be in (-45, 45)"}),
+      linear("linear_count_64_bit", "linear/count_64_bit.toml", {"{in}:15: panels.count = 4294967552: must be in [32, 4096]"}),
+      linear("linear_count_not_multiple_of_8", "linear/count_not_multiple_of_8.toml", {"{in}:17: panels.count = 100: must be a multiple of 8"}),
+      linear("linear_points_1", "linear/points_1.toml", {"{in}:22: elevation.points = 1: must be in [2, 100000]"}),
+      linear("linear_window_reversed", "linear/window_reversed.toml", {"{in}:21: elevation.x_to = -2: must be greater than elevation.x_from = -1"}),
       // Checkpoints (coupling/src/checkpoint.cpp, the run's checks)
       resume("checkpoint_other_case", "checkpoint/other_case.txt", {"{in}:2: case fnv1a64-0000000000000000: the checkpoint belongs to another case"}),
       resume("checkpoint_format_1", "checkpoint/format_1.txt", {"{in}:1: checkpoint format 1: this program reads format 2"}),
@@ -187,8 +203,34 @@ struct ProgramRun {
   std::string out, err;
 };
 
-// Runs the segwave program with args and extra environment, stdout/stderr into files of dir.
-ProgramRun run_program(const std::vector<std::string>& args, const std::vector<std::string>& env, const fs::path& dir) {
+// What the child does before it runs the program, for the outputs that cannot be written.
+struct ChildSetup {
+  bool unprivileged = false;  ///< as root, run as the user nobody (65534), to whom permissions apply
+  fs::path read_only;         ///< bind-mounted read-only over itself in a private mount namespace
+};
+
+// In the child: applies the setup; returns what failed ("" if all went well).
+std::string apply_setup(const ChildSetup& setup) {
+  if (!setup.read_only.empty()) {
+    const char* dir = setup.read_only.c_str();
+    if (!segwave::test::enter_private_mount_namespace() || ::mount(dir, dir, nullptr, MS_BIND, nullptr) != 0 ||
+        ::mount(nullptr, dir, nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) != 0)
+      return std::string("read-only bind mount: ") + std::strerror(errno);
+  }
+  if (setup.unprivileged && ::getuid() == 0) {
+    constexpr uid_t nobody = 65534;
+    if (::setgroups(0, nullptr) != 0 || ::setgid(nobody) != 0 || ::setuid(nobody) != 0)
+      return std::string("cannot become the user nobody: ") + std::strerror(errno);
+    if (::getuid() == 0 || ::geteuid() == 0) return "still root after setuid";
+  }
+  return "";
+}
+
+// Runs the segwave program with args and extra environment, stdout/stderr into files of
+// dir, in a child process prepared by `setup`; status 125 and the reason on stderr if the
+// setup fails.
+ProgramRun run_program(const std::vector<std::string>& args, const std::vector<std::string>& env, const fs::path& dir,
+                       const ChildSetup& setup = {}) {
   std::vector<std::string> argv_s{SEGWAVE_PROGRAM};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -200,18 +242,26 @@ ProgramRun run_program(const std::vector<std::string>& args, const std::vector<s
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
   const std::string out_file = (dir / "stdout.txt").string(), err_file = (dir / "stderr.txt").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
+  const int out_fd = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int err_fd = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   ProgramRun r;
-  if (posix_spawn(&pid, SEGWAVE_PROGRAM, &actions, nullptr, argv.data(), envp.data()) == 0) {
+  const pid_t pid = out_fd >= 0 && err_fd >= 0 ? ::fork() : -1;
+  if (pid == 0) {
+    ::dup2(out_fd, 1);
+    ::dup2(err_fd, 2);
+    const std::string failed = apply_setup(setup);
+    if (failed.empty()) ::execve(SEGWAVE_PROGRAM, argv.data(), envp.data());
+    const std::string message = (failed.empty() ? std::string("execve: ") + std::strerror(errno) : failed) + "\n";
+    [[maybe_unused]] const ssize_t n = ::write(2, message.data(), message.size());
+    ::_exit(125);
+  }
+  if (pid > 0) {
     int status = 0;
-    waitpid(pid, &status, 0);
+    ::waitpid(pid, &status, 0);
     r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
-  posix_spawn_file_actions_destroy(&actions);
+  if (out_fd >= 0) ::close(out_fd);
+  if (err_fd >= 0) ::close(err_fd);
   r.out = slurp(out_file);
   r.err = slurp(err_file);
   return r;
@@ -262,4 +312,73 @@ TEST(BadInputTable, EveryInputIsARowAndEveryRowIsDistinct) {
       EXPECT_TRUE(used.count(rel)) << "tests/bad_input/" << rel << " is not the input of any row";
     }
   EXPECT_GE(rows().size(), 60u);
+}
+
+namespace {
+
+// The commands that write into --out, each on a small good input.
+std::vector<std::pair<std::string, std::vector<std::string>>> writing_commands() {
+  const std::string cases = fs::path(SEGWAVE_SOURCE_DIR) / "cases";
+  return {{"grid", {"grid", cases + "/mesh1/mesh1.inp"}},
+          {"run", {"run", cases + "/standing_wave_tank/standing_wave_tank.toml", "--set", "free_surface.end_time=0.0565"}},
+          {"linear", {"linear", cases + "/linear_reference/submerged_cylinder.toml"}}};
+}
+
+// A fresh directory for a test, writable again first if an earlier run left it locked.
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(SEGWAVE_BINARY_DIR) / "test_output" / "bad_input" / name;
+  if (fs::exists(dir))
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      if (e.is_directory()) fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::permissions(dir, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                           fs::perms::others_exec);
+  return dir;
+}
+
+// Runs every writing command with --out `locked`/out (a new directory) and --out `locked`
+// (an existing one), where `setup` makes `locked` unwritable; checks exit status 1, the
+// message (the directory or file, and `reason`), and that nothing was written.
+void check_unwritable(const fs::path& dir, const fs::path& locked, const ChildSetup& setup, const std::string& reason) {
+  for (const auto& [command, args] : writing_commands())
+    for (const fs::path& out : {locked / "out", locked}) {
+      SCOPED_TRACE(command + " --out " + out.string());
+      std::vector<std::string> a = args;
+      a.insert(a.end(), {"--out", out.string()});
+      const ProgramRun r = run_program(a, {}, dir, setup);
+      EXPECT_EQ(r.status, 1) << r.out << r.err;
+      const std::string expect = out == locked
+                                     ? "cannot write " + (locked / "").string()
+                                     : "filesystem error: cannot create directories: " + reason + " [" + out.string() + "]";
+      EXPECT_NE(r.err.find("segwave " + command + ": error: "), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(expect), std::string::npos) << r.err << "lacks: " << expect;
+      EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+      EXPECT_TRUE(fs::is_directory(locked));
+      EXPECT_EQ(files_under(locked), std::vector<std::string>{}) << "written into " << locked;
+    }
+}
+
+}  // namespace
+
+// A directory without write permission. Root may write anywhere, so a test run as root runs
+// the program as the user nobody.
+TEST(UnwritableOutput, ADirectoryWithoutWritePermissionIsAnErrorAndNothingIsWritten) {
+  const fs::path dir = fresh_dir("unwritable_permissions");
+  const fs::path locked = dir / "locked";
+  fs::create_directory(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                              fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  RecordProperty("program_user", ::getuid() == 0 ? "nobody" : "the test's user");
+  check_unwritable(dir, locked, {.unprivileged = true, .read_only = {}}, "Permission denied");
+  fs::permissions(locked, fs::perms::owner_all);
+}
+
+// A read-only file system: the directory bind-mounted read-only over itself in a private
+// mount namespace of the program's process (as root, or in an unprivileged user namespace).
+TEST(UnwritableOutput, AReadOnlyFileSystemIsAnErrorAndNothingIsWritten) {
+  const fs::path dir = fresh_dir("unwritable_read_only");
+  const fs::path locked = dir / "read_only";
+  fs::create_directory(locked);
+  check_unwritable(dir, locked, {.unprivileged = false, .read_only = locked}, "Read-only file system");
 }

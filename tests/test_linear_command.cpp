@@ -76,13 +76,13 @@ method = 2
   const CommandRun r = run_linear_case(text, "bad", out_dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_FALSE(fs::exists(out_dir));
-  EXPECT_NE(r.err.find("bad.toml:4: body.chord: expected a number"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("bad.toml:7: body.radius: only for section = \"circle\""), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("bad.toml:8: body.spin: unknown key"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("bad.toml:11: stream.speed: -0.8"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("bad.toml:12: stream.surface: 'wavy'"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("bad.toml:15: panels.count: 60"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("bad.toml:16: panels.method: expected a string"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:4: body.chord = \"long\": expected a number in (0, 1e6], found a string"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:7: body.radius = 0.1: only for section = \"circle\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:8: body.spin = 3: unknown key (allowed in [body]: section, digits, chord, alpha_deg, radius, depth)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:11: stream.speed = -0.8: must be in (0, 1000]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:12: stream.surface = \"wavy\": must be one of \"kelvin\", \"unbounded\", \"rigid_lid\", \"zero_potential\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:15: panels.count = 60: must be a multiple of 8"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:16: panels.method = 2: expected a string, found an integer"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("7 problems"), std::string::npos) << r.err;
 }
 
@@ -90,18 +90,18 @@ TEST(LinearCommand, MissingKeysBodyAboveTheSurfaceAndBadDigits) {
   const fs::path out_dir = case_harness::test_output_dir("linear_bad2_out") / "never";
   const CommandRun missing = run_linear_case("[body]\nsection = \"circle\"\n[stream]\ngravity = 9.81\n[extra]\n", "missing", out_dir);
   EXPECT_EQ(missing.status, 1);
-  EXPECT_NE(missing.err.find("missing.toml:1: [body]: missing key 'radius'"), std::string::npos) << missing.err;
-  EXPECT_NE(missing.err.find("missing.toml:1: [body]: missing key 'depth'"), std::string::npos) << missing.err;
-  EXPECT_NE(missing.err.find("missing.toml:3: [stream]: missing key 'speed'"), std::string::npos) << missing.err;
-  EXPECT_NE(missing.err.find("missing.toml:5: unknown table or key 'extra'"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("missing.toml:1: body.radius: missing (required in [body])"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("missing.toml:1: body.depth: missing (required in [body])"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("missing.toml:3: stream.speed: missing (required in [stream])"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("missing.toml:5: [extra]: unknown table (allowed at the top level: body, stream, panels, elevation)"), std::string::npos) << missing.err;
   const CommandRun above = run_linear_case(
       "[body]\nsection = \"circle\"\nradius = 0.1\ndepth = 0.05\n[stream]\nspeed = 0.8\n", "above", out_dir);
   EXPECT_EQ(above.status, 1);
-  EXPECT_NE(above.err.find("above.toml:4: body.depth: 0.05"), std::string::npos) << above.err;
+  EXPECT_NE(above.err.find("above.toml:4: body.depth = 0.05: puts the body's top at y = "), std::string::npos) << above.err;
   const CommandRun digits = run_linear_case(
       "[body]\nsection = \"naca\"\ndigits = \"00x2\"\nchord = 0.2\ndepth = 0.3\n[stream]\nspeed = 0.8\n", "digits", out_dir);
   EXPECT_EQ(digits.status, 1);
-  EXPECT_NE(digits.err.find("digits.toml:3: body: NACA designation '00x2'"), std::string::npos) << digits.err;
+  EXPECT_NE(digits.err.find("digits.toml:3: body.digits = \"00x2\": NACA designation '00x2'"), std::string::npos) << digits.err;
   const CommandRun syntax = run_linear_case("[body\n", "syntax", out_dir);
   EXPECT_EQ(syntax.status, 1);
   EXPECT_NE(syntax.err.find("syntax.toml:1:"), std::string::npos) << syntax.err;

@@ -4,24 +4,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
-#include <limits>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/linear/panel_solver.hpp"
 #include "segwave/postprocess/richardson.hpp"
 #include "segwave/postprocess/wave_metrics.hpp"
+#include "toml_input.hpp"
 
 namespace segwave::app {
 namespace {
@@ -30,7 +26,6 @@ namespace fs = std::filesystem;
 using linear::LinearSolution;
 using linear::PanelMethod;
 using linear::SurfaceModel;
-constexpr double pi = std::numbers::pi;
 
 struct LinearOptions {
   std::string input;
@@ -63,88 +58,6 @@ std::string name_of(const std::vector<std::pair<std::string, E>>& names, E value
   return "?";
 }
 
-std::string number(double v);
-
-// Strict reading: every problem (file:line: table.key: what) collected before failing.
-class CaseReader {
- public:
-  explicit CaseReader(fs::path file) : file_(std::move(file)) {}
-
-  void problem(const toml::node* n, const std::string& msg) {
-    std::string s = file_.string();
-    if (n && n->source().begin.line > 0) s += ":" + std::to_string(n->source().begin.line);
-    problems_.push_back(s + ": " + msg);
-  }
-  const std::vector<std::string>& problems() const { return problems_; }
-
-  // The table `name` of the root (nullptr if absent: an error if required); its unknown keys
-  // are errors.
-  const toml::table* table(const toml::table& root, const std::string& name, bool required,
-                           const std::vector<std::string>& known) {
-    const toml::node* n = root.get(name);
-    if (!n) {
-      if (required) problem(nullptr, "missing table [" + name + "]");
-      return nullptr;
-    }
-    const toml::table* t = n->as_table();
-    if (!t) {
-      problem(n, name + ": expected a table [" + name + "]");
-      return nullptr;
-    }
-    for (const auto& [k, v] : *t)
-      if (std::find(known.begin(), known.end(), std::string(k.str())) == known.end())
-        problem(&v, name + "." + std::string(k.str()) + ": unknown key (known: " + join(known) + ")");
-    return t;
-  }
-
-  template <class T>
-  std::optional<T> value(const toml::table* t, const std::string& table_name, const std::string& key, bool required) {
-    if (!t) return std::nullopt;
-    const toml::node* n = t->get(key);
-    if (!n) {
-      if (required) problem(t, "[" + table_name + "]: missing key '" + key + "'");
-      return std::nullopt;
-    }
-    if constexpr (std::is_same_v<T, double>) {
-      const std::optional<double> v = n->is_integer() || n->is_floating_point() ? n->value<double>() : std::nullopt;
-      if (v && std::isfinite(*v)) return v;
-      problem(n, table_name + "." + key + (v ? ": " + number(*v) + " (need a finite number)" : ": expected a number"));
-    } else if constexpr (std::is_same_v<T, int>) {
-      const std::int64_t v = n->is_integer() ? *n->value<std::int64_t>() : 0;
-      if (n->is_integer() && v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max())
-        return static_cast<int>(v);
-      problem(n, table_name + "." + key +
-                     (n->is_integer() ? ": " + std::to_string(v) + " (does not fit an int)" : ": expected an integer"));
-    } else {
-      if (n->is_string()) return *n->value<std::string>();
-      problem(n, table_name + "." + key + ": expected a string");
-    }
-    return std::nullopt;
-  }
-
-  template <class E>
-  std::optional<E> choice(const toml::table* t, const std::string& table_name, const std::string& key,
-                          const std::vector<std::pair<std::string, E>>& names) {
-    const auto s = value<std::string>(t, table_name, key, false);
-    if (!s) return std::nullopt;
-    for (const auto& [n, v] : names)
-      if (n == *s) return v;
-    std::vector<std::string> all;
-    for (const auto& [n, v] : names) all.push_back(n);
-    problem(t->get(key), table_name + "." + key + ": '" + *s + "' (use " + join(all) + ")");
-    return std::nullopt;
-  }
-
- private:
-  static std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& k : v) s += (s.empty() ? "" : ", ") + k;
-    return s;
-  }
-  fs::path file_;
-  std::vector<std::string> problems_;
-};
-
 // A value as written in the case file (shortest round-trip form, not std::to_string's 6 decimals).
 std::string number(double v) {
   std::ostringstream s;
@@ -158,101 +71,76 @@ linear::Body make_body(const LinearCase& c, int panels) {
   return linear::naca_body(c.digits, c.chord, c.alpha_deg, c.depth, panels);
 }
 
+// The value of a name that the reader has checked against the choices.
+template <class E>
+E value_of(const std::vector<std::pair<std::string, E>>& names, const std::string& name) {
+  for (const auto& [n, v] : names)
+    if (n == name) return v;
+  throw Error("segwave linear: unknown name '" + name + "'");
+}
+
+// Every problem of the case (file:line: table.key = value: what) through the strict reader.
 LinearCase read_case(const fs::path& file) {
-  CaseReader r(file);
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(file.string(), {file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
-                                     std::string(e.description())});
-  }
-  const std::vector<std::string> tables{"body", "stream", "panels", "elevation"};
-  for (const auto& [k, v] : root)
-    if (std::find(tables.begin(), tables.end(), std::string(k.str())) == tables.end())
-      r.problem(&v, "unknown table or key '" + std::string(k.str()) + "' (known: body, stream, panels, elevation)");
+  TomlDocument doc = TomlDocument::parse_file(file);
+  TomlTable root = doc.root();
   LinearCase c;
-  const toml::table* body = r.table(root, "body", true, {"section", "digits", "chord", "alpha_deg", "radius", "depth"});
-  const toml::table* stream = r.table(root, "stream", true, {"speed", "gravity", "surface"});
-  const toml::table* panels = r.table(root, "panels", false, {"count", "method"});
-  const toml::table* window = r.table(root, "elevation", false, {"x_from", "x_to", "points"});
+  c.section.clear();
+  auto body = root.table("body", true);
   if (body) {
-    if (auto v = r.value<std::string>(body, "body", "section", true)) {
-      c.section = *v;
-      if (c.section != "naca" && c.section != "circle") {
-        r.problem(body->get("section"), "body.section: '" + c.section + "' (use naca or circle)");
-        c.section.clear();
-      }
-    } else {
-      c.section.clear();
-    }
+    // Every key of [body] is allowed (listed in this order); those of the other section are
+    // problems below.
+    body->skip({"section", "digits", "chord", "alpha_deg", "radius", "depth"});
+    body->require("section", c.section, {"naca", "circle"});
     const bool naca = c.section == "naca", circle = c.section == "circle";
-    for (const char* key : {"digits", "chord", "alpha_deg"})
-      if (circle && body->contains(key))
-        r.problem(body->get(key), std::string("body.") + key + ": only for section = \"naca\"");
-    if (naca && body->contains("radius")) r.problem(body->get("radius"), "body.radius: only for section = \"circle\"");
-    if (auto v = r.value<std::string>(body, "body", "digits", naca)) c.digits = *v;
-    if (auto v = r.value<double>(body, "body", "chord", naca)) {
-      c.chord = *v;
-      if (!(c.chord > 0.0)) r.problem(body->get("chord"), "body.chord: " + number(c.chord) + " (need > 0)");
+    if (circle) {
+      for (const char* key : {"digits", "chord", "alpha_deg"})
+        if (body->has(key)) body->problem(key, "only for section = \"naca\"");
+      body->require("radius", c.radius, Bounds::left_open(0, 1e6));
+    } else if (naca) {
+      if (body->has("radius")) body->problem("radius", "only for section = \"circle\"");
+      body->require("digits", c.digits);
+      body->require("chord", c.chord, Bounds::left_open(0, 1e6));
+      body->read("alpha_deg", c.alpha_deg, Bounds::open(-45, 45));
     }
-    if (auto v = r.value<double>(body, "body", "alpha_deg", false)) {
-      c.alpha_deg = *v;
-      if (!(std::abs(c.alpha_deg) < 45.0))
-        r.problem(body->get("alpha_deg"), "body.alpha_deg: " + number(c.alpha_deg) + " (need |alpha| < 45)");
-    }
-    if (auto v = r.value<double>(body, "body", "radius", circle)) {
-      c.radius = *v;
-      if (!(c.radius > 0.0)) r.problem(body->get("radius"), "body.radius: " + number(c.radius) + " (need > 0)");
-    }
-    if (auto v = r.value<double>(body, "body", "depth", true)) c.depth = *v;
+    body->require("depth", c.depth, Bounds::left_open(0, 1e6));
   }
-  if (stream) {
-    if (auto v = r.value<double>(stream, "stream", "speed", true)) {
-      c.speed = *v;
-      if (!(c.speed > 0.0)) r.problem(stream->get("speed"), "stream.speed: " + number(c.speed) + " (need > 0)");
-    }
-    if (auto v = r.value<double>(stream, "stream", "gravity", false)) {
-      c.gravity = *v;
-      if (!(c.gravity > 0.0)) r.problem(stream->get("gravity"), "stream.gravity: " + number(c.gravity) + " (need > 0)");
-    }
-    if (auto v = r.choice(stream, "stream", "surface", surface_names)) c.surface = *v;
+  if (auto stream = root.table("stream", true)) {
+    stream->require("speed", c.speed, Bounds::left_open(0, 1e3));
+    stream->read("gravity", c.gravity, Bounds::left_open(0, 1e3));
+    if (std::string surface; stream->read("surface", surface, {"kelvin", "unbounded", "rigid_lid", "zero_potential"}))
+      c.surface = value_of(surface_names, surface);
   }
-  if (panels) {
-    if (auto v = r.value<int>(panels, "panels", "count", false)) {
-      c.panels = *v;
-      if (c.panels < 32 || c.panels % 8 != 0 || c.panels > 4096)
-        r.problem(panels->get("count"), "panels.count: " + std::to_string(c.panels) +
-                                            " (need a multiple of 8 from 32 to 4096: the levels are count/4, count/2, count)");
-    }
-    if (auto v = r.choice(panels, "panels", "method", method_names)) c.method = *v;
+  if (auto panels = root.table("panels")) {
+    if (panels->read("count", c.panels, IntBounds::closed(32, 4096)) && c.panels % 8 != 0)
+      panels->problem("count", "must be a multiple of 8 (the levels are count/4, count/2, count)");
+    if (std::string method; panels->read("method", method, {"linear_vortex", "source_vortex"}))
+      c.method = value_of(method_names, method);
   }
-  if (window) {
-    c.x_from = r.value<double>(window, "elevation", "x_from", false);
-    c.x_to = r.value<double>(window, "elevation", "x_to", false);
-    c.points = r.value<int>(window, "elevation", "points", false);
+  if (auto window = root.table("elevation")) {
+    double x_from = 0.0, x_to = 0.0;
+    int points = 0;
+    if (window->read("x_from", x_from, Bounds::closed(-1e6, 1e6))) c.x_from = x_from;
+    if (window->read("x_to", x_to, Bounds::closed(-1e6, 1e6))) c.x_to = x_to;
+    if (window->read("points", points, IntBounds::closed(2, 100000))) c.points = points;
     if (c.x_from && c.x_to && !(*c.x_to > *c.x_from))
-      r.problem(window->get("x_to"), "elevation.x_to: " + number(*c.x_to) + " (need > x_from = " + number(*c.x_from) +
-                                         ")");
-    if (c.points && (*c.points < 2 || *c.points > 100000))
-      r.problem(window->get("points"), "elevation.points: " + std::to_string(*c.points) + " (need 2 to 100000)");
+      window->problem("x_to", "must be greater than elevation.x_from = " + number(*c.x_from));
     if (c.surface == SurfaceModel::Unbounded)
-      r.problem(window, "[elevation]: an unbounded stream (stream.surface = \"unbounded\") has no surface");
+      window->problem("an unbounded stream (stream.surface = \"unbounded\") has no surface");
   }
   // The geometry itself: a valid section, entirely below the still surface.
-  if (r.problems().empty()) {
+  if (doc.problems().empty() && body) {
     try {
       const linear::Body b = make_body(c, c.panels);
       double top = -1e300;
       for (const auto& p : b.nodes) top = std::max(top, p.y);
       if (c.surface != SurfaceModel::Unbounded && !(top < 0.0))
-        r.problem(body->get("depth"), "body.depth: " + number(c.depth) + " puts the body's top at y = " + number(top) +
-                                          " (it must be below the still surface y = 0)");
+        body->problem("depth", "puts the body's top at y = " + number(top) +
+                                   " (it must be below the still surface y = 0)");
     } catch (const Error& e) {
-      r.problem(body->get(c.section == "naca" ? "digits" : "radius"), std::string("body: ") + e.what());
+      body->problem(c.section == "naca" ? "digits" : "radius", e.what());
     }
   }
-  if (!r.problems().empty()) throw InputError(file.string(), r.problems());
+  doc.finish();
   return c;
 }
 

@@ -70,6 +70,11 @@ BadInput linear(std::string name, std::string input, std::vector<std::string> ex
   return {std::move(name), std::move(input), {"linear", "{in}", "--out", "{out}"}, std::move(expect)};
 }
 
+// `segwave algebraic --input <input> --out <out> --no-png`.
+BadInput algebraic(std::string name, std::string input, std::vector<std::string> expect) {
+  return {std::move(name), std::move(input), {"algebraic", "--input", "{in}", "--out", "{out}", "--no-png"}, std::move(expect)};
+}
+
 std::vector<BadInput> rows() {
   return {
       // INMESH decks (grid/src/deck.cpp, grid/src/validate.cpp)
@@ -156,6 +161,14 @@ std::vector<BadInput> rows() {
       linear("linear_count_not_multiple_of_8", "linear/count_not_multiple_of_8.toml", {"{in}:17: panels.count = 100: must be a multiple of 8"}),
       linear("linear_points_1", "linear/points_1.toml", {"{in}:22: elevation.points = 1: must be in [2, 100000]"}),
       linear("linear_window_reversed", "linear/window_reversed.toml", {"{in}:21: elevation.x_to = -2: must be greater than elevation.x_from = -1"}),
+      // The algebraic grids' cases (cases/src/algebraic_command.cpp)
+      algebraic("algebraic_unknown_key", "algebraic/unknown_key.toml", {"{in}:12: mesh.njj = 5: unknown key (allowed in [mesh]: ni, nj, blending)"}),
+      algebraic("algebraic_ni_string", "algebraic/ni_string.toml", {"{in}:10: mesh.ni = \"9\": expected an integer in [2, 1048576], found a string"}),
+      algebraic("algebraic_ni_1", "algebraic/ni_1.toml", {"{in}:10: mesh.ni = 1: must be in [2, 1048576]"}),
+      algebraic("algebraic_points_1e10", "algebraic/points_1e10.toml", {"{in}:11: mesh.nj = 100000: mesh.ni x mesh.nj = 10000000000 points, more than the 67108864 a grid may have"}),
+      algebraic("algebraic_radius_nan", "algebraic/radius_nan.toml", {"{in}:44: surface[6].radius = nan: must be a finite number in (0, 1e6]"}),
+      algebraic("algebraic_kind_unknown", "algebraic/kind_unknown.toml", {"{in}:15: surface[1].kind = \"spline\": must be one of \"line\", \"arc\""}),
+      algebraic("algebraic_two_surfaces", "algebraic/two_surfaces.toml", {"{in}:1: top level: need at least 3 [[surface]] tables (found 2)"}),
       // Checkpoints (coupling/src/checkpoint.cpp, the run's checks)
       resume("checkpoint_other_case", "checkpoint/other_case.txt", {"{in}:2: case fnv1a64-0000000000000000: the checkpoint belongs to another case"}),
       resume("checkpoint_format_1", "checkpoint/format_1.txt", {"{in}:1: checkpoint format 1: this program reads format 2"}),

@@ -3,14 +3,15 @@
 // DIR/grid.csv (i j x y), DIR/grid.vts, DIR/surfaces.csv (the control surfaces),
 // DIR/blending.txt (the Table 1 layout) and DIR/grid.png (postprocess/scripts/plot_algebraic.py).
 // Input errors name the file and key.
-#include <toml++/toml.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "algebraic_command.hpp"
 #include "segwave/core/atomic_file.hpp"
@@ -19,6 +20,7 @@
 #include "segwave/core/error.hpp"
 #include "segwave/postprocess/plot.hpp"
 #include "segwave/postprocess/vtk.hpp"
+#include "toml_input.hpp"
 
 namespace segwave::app {
 namespace {
@@ -32,60 +34,67 @@ struct Options {
   bool no_png = false;
 };
 
-Point point_of(const toml::node_view<const toml::node>& node, const std::string& where) {
-  const auto* arr = node.as_array();
-  SEGWAVE_REQUIRE(arr != nullptr && arr->size() == 2 && arr->get(0)->value<double>() && arr->get(1)->value<double>(),
-                  where << ": expected a point [x, y]");
-  return {*arr->get(0)->value<double>(), *arr->get(1)->value<double>()};
-}
+// The case, read through the strict reader: every problem with file:line, key and value.
+struct AlgebraicCase {
+  int ni = 0, nj = 0;
+  std::string blending = "local-linear";
+  std::vector<std::vector<Point>> surfaces;
+};
 
-double number_of(const toml::node_view<const toml::node>& node, const std::string& where) {
-  const auto v = node.value<double>();
-  SEGWAVE_REQUIRE(v.has_value(), where << ": expected a number");
-  return *v;
+AlgebraicCase read_case(const std::string& file) {
+  TomlDocument doc = TomlDocument::parse_file(file);
+  TomlTable root = doc.root();
+  AlgebraicCase c;
+  constexpr int max_points = 1 << 20;  // per direction; the grid is at most 2^26 points
+  if (auto mesh = root.table("mesh", true)) {
+    mesh->require("ni", c.ni, IntBounds::closed(2, max_points));
+    mesh->require("nj", c.nj, IntBounds::closed(2, max_points));
+    mesh->read("blending", c.blending, {"local-linear", "polynomial"});
+    if (static_cast<long long>(c.ni) * c.nj > grid::max_grid_points)
+      mesh->problem("nj", "mesh.ni x mesh.nj = " + std::to_string(static_cast<long long>(c.ni) * c.nj) +
+                              " points, more than the " + std::to_string(grid::max_grid_points) + " a grid may have");
+  }
+  const std::vector<TomlTable> tables = root.tables("surface");
+  if (tables.size() < 3 && (!root.has("surface") || !tables.empty()))
+    root.problem("need at least 3 [[surface]] tables (found " + std::to_string(tables.size()) + ")");
+  constexpr double deg = std::numbers::pi / 180.0;
+  const Bounds coordinate = Bounds::closed(-1e6, 1e6);
+  for (TomlTable t : tables) {
+    std::string kind;
+    t.require("kind", kind, {"line", "arc"});
+    std::optional<grid::Curve> curve;
+    if (kind == "line") {
+      Point from, to;
+      if (all_passed({t.require("from", from, coordinate), t.require("to", to, coordinate)})) {
+        if (from.x == to.x && from.y == to.y) t.problem("to", "the line's ends coincide");
+        else curve = grid::make_line(from, to);
+      }
+    } else if (kind == "arc") {
+      Point centre;
+      double radius = 0.0, from_deg = 0.0, to_deg = 0.0;
+      if (all_passed({t.require("centre", centre, coordinate), t.require("radius", radius, Bounds::left_open(0, 1e6)),
+                      t.require("from_deg", from_deg, Bounds::closed(-3600, 3600)),
+                      t.require("to_deg", to_deg, Bounds::closed(-3600, 3600))})) {
+        if (from_deg == to_deg) t.problem("to_deg", "the arc has no opening (to_deg = from_deg)");
+        else curve = grid::make_arc(centre, radius, from_deg * deg, to_deg * deg);
+      }
+    } else {
+      t.skip({"from", "to", "centre", "radius", "from_deg", "to_deg"});  // unchecked without a valid kind
+    }
+    std::vector<Point> pts;
+    if (curve && c.ni >= 2 && doc.problems().empty())
+      for (int i = 0; i < c.ni; ++i) pts.push_back(curve->point_at(static_cast<double>(i) / (c.ni - 1)));
+    c.surfaces.push_back(std::move(pts));
+  }
+  doc.finish();
+  return c;
 }
 
 int run(const Options& o, std::ostream& out, std::ostream& err) {
   SEGWAVE_REQUIRE(!o.input.empty(), "algebraic: --input FILE is required");
-  toml::table doc;
-  try {
-    doc = toml::parse_file(o.input);
-  } catch (const toml::parse_error& e) {
-    SEGWAVE_REQUIRE(false, o.input << ":" << e.source().begin.line << ": " << e.description());
-  }
-  const toml::table& cdoc = doc;
-  const auto ni = cdoc["mesh"]["ni"].value<int>();
-  const auto nj = cdoc["mesh"]["nj"].value<int>();
-  const std::string blending = cdoc["mesh"]["blending"].value_or(std::string("local-linear"));
-  SEGWAVE_REQUIRE(ni && *ni >= 2, o.input << ": mesh.ni must be an integer >= 2");
-  SEGWAVE_REQUIRE(nj && *nj >= 2, o.input << ": mesh.nj must be an integer >= 2");
-  const auto* surfaces_node = cdoc["surface"].as_array();
-  SEGWAVE_REQUIRE(surfaces_node != nullptr && surfaces_node->size() >= 3,
-                  o.input << ": need an array [[surface]] of at least 3 surfaces");
-  std::vector<std::vector<Point>> surfaces;
-  int number = 0;
-  for (const auto& item : *surfaces_node) {
-    ++number;
-    const std::string where = o.input + ": surface " + std::to_string(number);
-    const auto* t = item.as_table();
-    SEGWAVE_REQUIRE(t != nullptr, where << ": expected a table");
-    const toml::node_view<const toml::node> s{t};
-    const std::string kind = s["kind"].value_or(std::string());
-    std::vector<Point> pts;
-    if (kind == "line") {
-      const grid::Curve c = grid::make_line(point_of(s["from"], where + ".from"), point_of(s["to"], where + ".to"));
-      for (int i = 0; i < *ni; ++i) pts.push_back(c.point_at(static_cast<double>(i) / (*ni - 1)));
-    } else if (kind == "arc") {
-      constexpr double deg = std::numbers::pi / 180.0;
-      const grid::Curve c = grid::make_arc(point_of(s["centre"], where + ".centre"), number_of(s["radius"], where + ".radius"),
-                                           number_of(s["from_deg"], where + ".from_deg") * deg,
-                                           number_of(s["to_deg"], where + ".to_deg") * deg);
-      for (int i = 0; i < *ni; ++i) pts.push_back(c.point_at(static_cast<double>(i) / (*ni - 1)));
-    } else {
-      SEGWAVE_REQUIRE(false, where << ": kind '" << kind << "' (need line or arc)");
-    }
-    surfaces.push_back(std::move(pts));
-  }
+  const AlgebraicCase c = read_case(o.input);
+  const std::vector<std::vector<Point>>& surfaces = c.surfaces;
+  const std::string& blending = c.blending;
   const auto n_surfaces = static_cast<int>(surfaces.size());
   std::function<std::vector<double>(double)> blend;
   double r0 = 0.0, r1 = 1.0;
@@ -96,11 +105,9 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
     std::vector<double> partition;
     for (int k = 0; k < n_surfaces - 1; ++k) partition.push_back(n_surfaces == 2 ? 0.0 : static_cast<double>(k) / (n_surfaces - 2));
     blend = [partition](double r) { return grid::polynomial_blending(partition, r); };
-  } else {
-    SEGWAVE_REQUIRE(false, o.input << ": mesh.blending = '" << blending << "' (need local-linear or polynomial)");
   }
-  std::vector<double> r(static_cast<std::size_t>(*nj));
-  for (int j = 0; j < *nj; ++j) r[static_cast<std::size_t>(j)] = r0 + (r1 - r0) * j / (*nj - 1);
+  std::vector<double> r(static_cast<std::size_t>(c.nj));
+  for (int j = 0; j < c.nj; ++j) r[static_cast<std::size_t>(j)] = r0 + (r1 - r0) * j / (c.nj - 1);
   const grid::StructuredPoints g = grid::multi_surface_grid(surfaces, r, blend);
 
   const fs::path dir(o.out);
@@ -143,7 +150,7 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
   postprocess::write_vtm(dir, "grid", {block});
   out << "grid " << g.ni << " x " << g.nj << " from " << n_surfaces << " surfaces (" << blending << ")\n"
       << "wrote " << (dir / "grid.csv").string() << ", surfaces.csv, blending.txt, grid.vtm\n";
-  if (blending == "local-linear" && n_surfaces == 7 && *nj == 21) {
+  if (blending == "local-linear" && n_surfaces == 7 && c.nj == 21) {
     const int j = 14;  // r = 4.5, mesh index 15
     out << std::setprecision(4) << std::fixed << "P(r = 4.5, t = 0) = (" << g.at(0, j).x << ", " << g.at(0, j).y << ")\n";
   }

@@ -13,6 +13,7 @@
 #include "body_grid_input.hpp"
 #include "commands.hpp"
 #include "segment_blocks.hpp"
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/grid/body_grid.hpp"
 #include "segwave/grid/plot3d.hpp"
@@ -93,11 +94,7 @@ int run_body_grid(const BodyGridOptions& opt, std::ostream& out) {
 
   const fs::path dir(opt.out);
   fs::create_directories(dir);
-  {
-    std::ofstream deck(dir / "grid.inp");
-    deck << grid::body_grid_deck(bg);
-    SEGWAVE_REQUIRE(deck.good(), "error writing " << (dir / "grid.inp").string());
-  }
+  write_file_atomically(dir / "grid.inp", [&bg](std::ostream& deck) { deck << grid::body_grid_deck(bg); });
   grid::write_plot3d(dir / "grid.xyz", grid::grid_blocks(G.linking, G.xy));
   postprocess::write_vtm(dir, "grid", segment_blocks(G.linking, G.xy, "point_kind", [&G](int g) {
                            return g < 0 ? -1.0 : static_cast<double>(static_cast<int>(G.linking.kind(g)));
@@ -133,7 +130,7 @@ int run_body_grid(const BodyGridOptions& opt, std::ostream& out) {
   for (const auto& [name, sides] : {std::pair{"surface", &r.free_surface}, {"body", &r.body}, {"wake", &r.wake},
                                     {"inflow", &r.inflow}, {"outflow", &r.outflow}, {"bottom", &r.bottom}})
     for (const grid::SideRef& s : *sides) j["roles"][name].push_back({s.segment + 1, grid::side_name(s.side)});
-  std::ofstream(dir / "quality.json") << j.dump(2) << "\n";
+  write_file_atomically(dir / "quality.json", [&j](std::ostream& f) { f << j.dump(2) << "\n"; });
   out << "wrote " << (dir / "grid.inp").string() << ", grid.xyz, grid.vtm, restart.sgw, quality.json\n";
   return 0;
 }

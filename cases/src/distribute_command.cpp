@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "segwave/core/atomic_file.hpp"
 #include "segwave/grid/curve.hpp"
 #include "segwave/grid/distribution.hpp"
 #include "segwave/core/error.hpp"
@@ -227,10 +228,8 @@ int run_verb(const CLI::App& verb, const Options& o, std::ostream& out, std::ost
   // All input is valid: write.
   const fs::path out_file(o.out);
   const bool csv = out_file.extension() == ".csv";
-  {
-    if (out_file.has_parent_path()) fs::create_directories(out_file.parent_path());
-    std::ofstream f(out_file);
-    SEGWAVE_REQUIRE(f, "cannot open " << out_file.string() << " for writing");
+  if (out_file.has_parent_path()) fs::create_directories(out_file.parent_path());
+  write_file_atomically(out_file, [&](std::ostream& f) {
     f << std::setprecision(15);
     if (csv) f << "i,t,s,x,y\n";
     else f << "# segwave distribute " << verb.get_name() << ": " << curve.name() << ", length " << curve.length()
@@ -239,8 +238,7 @@ int run_verb(const CLI::App& verb, const Options& o, std::ostream& out, std::ost
       const char sep = csv ? ',' : ' ';
       f << k << sep << t[k] << sep << t[k] * curve.length() << sep << points[k].x << sep << points[k].y << '\n';
     }
-    SEGWAVE_REQUIRE(f.good(), "error writing " << out_file.string());
-  }
+  });
   const auto ds = grid::spacings(t);
   double max_ratio = 1.0;
   for (std::size_t k = 1; k < ds.size(); ++k) max_ratio = std::max({max_ratio, ds[k] / ds[k - 1], ds[k - 1] / ds[k]});

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,21 @@ TEST(TomlGuard, RejectsTheInputsThatBreakToml33) {
   expect_one(guard("t = { a = 1 ]"), {"']' does not close the inline table"});
   expect_one(guard("a = 1 }"), {"'}' does not close anything"});
   EXPECT_TRUE(guard("a = [{ b = [1, 2] }, { c = \"]}\" }]\n[[t]]\nx = 1\n").empty());
+  // A non-ASCII character in a value toml++ scans as a number, boolean or date (up to the
+  // next whitespace, ',', ']', '}' or '#', quotes included): found by the fuzz target
+  // toml_input (the two files as it found them, then reduced).
+  for (const char* name : {"number_then_quote.toml", "number_then_bom.toml"}) {
+    std::ifstream in(fs::path(SEGWAVE_SOURCE_DIR) / "tests" / "data" / "fuzz_toml_input" / name, std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    ASSERT_GT(text.size(), 30u) << name;
+    expect_one(guard(text), {"g.toml:2:", "a non-ASCII character in a value that is not a quoted string"});
+  }
+  expect_one(guard("a = 3\"\xc2\xa7\""), {"g.toml:1:", "not a quoted string"});
+  expect_one(guard("a = [1, 2x\xc2\xa1]"), {"not a quoted string"});
+  expect_one(guard("t = { a = true\xd0\x88 }"), {"not a quoted string"});
+  expect_one(guard("d = 1979-05-27 \"\xc2\xa7\""), {"not a quoted string"});  // toml++ reads on after a date
+  EXPECT_TRUE(guard("d = 1979-05-27 07:32:00Z # \xc2\xa7\na = [1, \"\xc2\xa7\", 2.5e3 ,\"\xc2\xa7\"]\n"
+                    "t = { x = -inf, y = \"\xc2\xa7\" }\nd2 = 1979-05-27 # \xc2\xa7\n").empty());
   // Two quotes before the closing three belong to the string: what follows is outside.
   expect_one(guard("s = \"\"\"x\"\"\"\"\xc2\xa7\n"), {"non-ASCII character outside"});
   expect_one(guard("s = '''x'''''\xc2\xa7\n"), {"non-ASCII character outside"});
@@ -102,6 +118,21 @@ TEST(TomlGuard, AcceptsNonAsciiInStringsAndCommentsAndAByteOrderMark) {
   std::string name;
   doc.root().require("name", name);
   EXPECT_EQ(name, "D\xc3\xbcncan \xc2\xa7 1983");
+}
+
+// The guard is only stricter than TOML where toml++ 3.3 fails: every case file passes it.
+TEST(TomlGuard, AcceptsEveryTomlFileOfTheCases) {
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(SEGWAVE_SOURCE_DIR) / "cases"))
+    if (e.is_regular_file() && e.path().extension() == ".toml") {
+      std::ifstream in(e.path(), std::ios::binary);
+      const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      const auto problems = guard(text);
+      EXPECT_TRUE(problems.empty()) << e.path() << ": " << problems[0];
+      EXPECT_NO_THROW(TomlDocument::parse(text, e.path().string())) << e.path();
+      ++files;
+    }
+  EXPECT_GE(files, 15);
 }
 
 // --- typed getters ----------------------------------------------------------------------

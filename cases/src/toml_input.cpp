@@ -369,9 +369,42 @@ class Guard {
         ++k_;
         return;
       }
-      default:
+      case ' ':
+      case '\t':
+      case '\r':
         ++k_;
         return;
+      default:
+        if (!in_key_) return bare_value();
+        ++k_;
+        return;
+    }
+  }
+
+  // A value that is not a string, array or inline table (a number, boolean, date, or
+  // something invalid): toml++ 3.3 reads it up to the next value terminator, quotes
+  // included, testing each character for whitespace, which is undefined behaviour for
+  // U+00A1..U+0499 and others (a = 3"\xc2\xa7"). No non-ASCII character may appear there;
+  // a date followed by a space goes on with the time after it, as toml++ reads it.
+  void bare_value() {
+    const std::size_t begin = k_;
+    scan_bare();
+    if (k_ - begin == 10 && t_[begin + 4] == '-' && t_[begin + 7] == '-' && at(k_) == ' ') {
+      ++k_;
+      scan_bare();
+    }
+  }
+
+  void scan_bare() {
+    while (k_ < t_.size()) {
+      const char c = t_[k_];
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ']' || c == '}' || c == ',' || c == '#') return;
+      if (non_ascii(k_)) {
+        problem("a non-ASCII character in a value that is not a quoted string");
+        k_ += utf8_length(t_, k_);
+      } else {
+        ++k_;
+      }
     }
   }
 

@@ -25,8 +25,9 @@
 ///   doc.finish();                                         // throws InputError with every problem
 ///
 /// Before toml++ sees any text, a guard checks it (check_toml_text): strict UTF-8,
-/// non-ASCII characters only inside strings and comments, table headers that start with a
-/// name, at most 16 levels of nested arrays/inline tables and 16 dotted-key parts, and at
+/// non-ASCII characters only inside strings and comments (and none in a value that is not a
+/// string, up to its terminator: toml++ reads "3\"..." to the next whitespace, ',', ']',
+/// '}' or '#' as one value), table headers that start with a name, at most 16 levels of nested arrays/inline tables and 16 dotted-key parts, and at
 /// most 64 MiB. toml++ 3.3 reaches undefined behaviour or a failed assertion on some inputs
 /// outside these rules (non-ASCII bytes where it looks for whitespace, "[&", "[+", a
 /// non-ASCII character after a line-ending backslash); the fuzz target toml_input runs

@@ -2,7 +2,7 @@
 """Figures of a long free-surface run (scripts/long_run.sh) and a scan of every file it
 wrote for non-finite numbers.
 
-    long_run_check.py OUT_DIR
+    long_run_check.py OUT_DIR [--plot FILE.png]
 
 Prints the steps, the discrete energy (history.csv: 1/2 int (g eta^2 + phi_s W) dx) at the
 start, its change at the end and its largest deviation, relative to the energy at step 0
@@ -10,7 +10,8 @@ start, its change at the end and its largest deviation, relative to the energy a
 and, when forces.csv exists, the lift coefficient's range per tenth of the run; then every
 number of every CSV, JSON and checkpoint file, every array of the VTK files listed in
 grid.pvd (points and fields) and the CGNS file, and says how many values are not finite.
-Exit status 1 if any is not finite.
+Exit status 1 if any is not finite. --plot draws the energy, the wave height and C_L
+against time.
 """
 import csv
 import json
@@ -23,8 +24,11 @@ import numpy as np
 
 
 def columns(path):
+    """The columns of a CSV file by name (None if it has no rows)."""
     with open(path) as f:
         rows = list(csv.DictReader(f))
+    if not rows:
+        return None
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
@@ -88,6 +92,30 @@ def scan_cgns(path):
     return values, bad
 
 
+def plot(png, h, e, e_ref, ref, f):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = 3 if f is not None else 2
+    fig, ax = plt.subplots(rows, 1, figsize=(8, 2.4 * rows), sharex=True)
+    ax[0].plot(h["time"], (e - e_ref) / e_ref, lw=0.5)
+    ax[0].set_ylabel("(E - E_ref) / E_ref")
+    ax[0].set_title(f"discrete energy, E_ref = energy {ref}", fontsize=9)
+    ax[1].plot(h["time"], h["wave_height"], lw=0.5)
+    ax[1].set_ylabel("wave height (m)")
+    if f is not None:
+        ax[2].plot(f["time"], f["lift_coefficient"], lw=0.5)
+        ax[2].set_ylabel("C_L")
+        lo, hi = np.percentile(f["lift_coefficient"][len(f["time"]) // 10:], [0, 100])
+        ax[2].set_ylim(lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo))
+    ax[-1].set_xlabel("t (s)")
+    for a in ax:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    print(f"wrote {png}")
+
+
 def main():
     out = sys.argv[1]
     s = json.load(open(os.path.join(out, "summary.json")))
@@ -102,17 +130,23 @@ def main():
     print(f"energy {ref}: {e_ref:.9g} J/(rho m); at the end {e[-1]:.9g}: change {(e[-1] - e_ref) / e_ref:+.3e}; "
           f"max deviation {np.max(np.abs(e[half if e[0] == 0 else slice(None)] - e_ref)) / e_ref:.3e}")
     tenths = np.array_split(np.arange(1, n + 1), 10)
-    print("energy per tenth of the run (mean, relative to the reference): " +
+    print("energy per tenth of the run, relative to the reference: mean " +
           " ".join(f"{(np.mean(e[k]) - e_ref) / e_ref:+.2e}" for k in tenths))
+    print("  largest deviation " + " ".join(f"{np.max(np.abs(e[k] - e_ref)) / e_ref:.2e}" for k in tenths))
+    if "probe_period" in s:
+        print(f"probe period {s['probe_period']:.6f} s, linear {s['linear_period']:.6f} s: "
+              f"{100 * s['period_relative_error']:+.3f} %")
     print(f"wave height: max {np.max(h['wave_height']):.6g} m, last tenth {np.min(h['wave_height'][tenths[-1]]):.6g}"
           f" to {np.max(h['wave_height'][tenths[-1]]):.6g} m")
     forces = os.path.join(out, "forces.csv")
-    if os.path.exists(forces):
-        f = columns(forces)
+    f = columns(forces) if os.path.exists(forces) else None
+    if f is not None:
         t10 = np.array_split(np.arange(1, len(f["step"])), 10)
         print("C_L per tenth (min..max): " +
               " ".join(f"{np.min(f['lift_coefficient'][k]):.4f}..{np.max(f['lift_coefficient'][k]):.4f}" for k in t10))
         print("circulation per tenth (mean): " + " ".join(f"{np.mean(f['circulation'][k]):.5f}" for k in t10))
+    if "--plot" in sys.argv:
+        plot(sys.argv[sys.argv.index("--plot") + 1], h, e, e_ref, ref, f)
     bad = 0
     texts = [os.path.join(d, x) for d, _, fs in os.walk(out) for x in fs
              if x.endswith((".csv", ".json", ".txt", ".toml", ".inp"))]

@@ -1,16 +1,17 @@
-// `segwave run` on the submerged cylinder in cut-down form: the
-// committed case and deck, stopped at t = 8 s instead of 16 s (cases/submerged_cylinder/README.md).
+// `segwave run` on the submerged cylinder in cut-down form: the committed case (its grid
+// from the [body_grid] table: the builder's circle, 0.02 m surface spacing, 96 body
+// points), stopped at t = 8 s instead of 16 s (cases/submerged_cylinder/README.md).
 //
 // What this asserts and why: linear theory (4 pi k0 a^2 exp(-k0 h) = 1.047 mm) is NOT a
 // reference this case can meet. At a / h = 0.125 and k0 h = 6.13 the second-order
 // correction to the downstream amplitude is +53 % (cases/submerged_cylinder/second_order.py:
-// the near field over the body, -3.4 mm, is not exponentially small while the wave is),
-// and the run is 1.66 times the code's own linear counterpart on the same grid (0.89 mm,
-// cases/submerged_cylinder/linear/). The amplitude is therefore checked against linear +
-// second-order theory, 1.528 x 1.047 = 1.600 mm, within 15 %, a tolerance the full case
-// beats (README table 1: the 16 s run -7.2 %, this cut-down run -3.2 %). The 15 % is not
-// an accuracy claim: at this resolution the linear part is 15 % low (wavenumber 4 % high)
-// and the nonlinear ratio 9 % above the second-order one; they partly cancel.
+// the near field over the body, -3.4 mm, is not exponentially small while the wave is).
+// The amplitude is therefore checked against linear + second-order theory, 1.528 x 1.047 =
+// 1.600 mm, within 15 %, a tolerance the full case beats (README: this cut-down run +2.8 %,
+// the 16 s run in the README's table). The 15 % is not an accuracy claim: at this surface
+// spacing the grid's linear counterpart is 14 % low (the stations' dispersion: wavenumber
+// 2.2 % high, and the amplitude goes as k exp(-k h)), and the run's nonlinear ratio is above
+// the second-order one; they partly cancel.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,30 +29,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path cylinder_dir = fs::path(SEGWAVE_SOURCE_DIR) / "cases" / "submerged_cylinder";
-
-// The committed case with end_time replaced and the grid input made absolute.
-fs::path cylinder_case(const fs::path& dir, double end_time) {
-  std::ifstream in(cylinder_dir / "submerged_cylinder.toml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  auto replace_line = [&](const std::string& key, const std::string& line) {
-    const std::size_t a = text.find("\n" + key);
-    if (a == std::string::npos) {
-      ADD_FAILURE() << "no line starting with " << key;
-      return;
-    }
-    const std::size_t b = text.find('\n', a + 1);
-    text.replace(a + 1, b - a - 1, line);
-  };
-  replace_line("end_time = ", "end_time = " + std::to_string(end_time));
-  replace_line("input = ", "input = \"" + (cylinder_dir / "submerged_cylinder.inp").string() + "\"");
-  replace_line("output_every = ", "output_every = 1000");
-  const fs::path file = dir / "cylinder.toml";
-  std::ofstream(file) << text;
-  return file;
-}
+const fs::path cylinder_case = fs::path(SEGWAVE_SOURCE_DIR) / "cases" / "submerged_cylinder" / "submerged_cylinder.toml";
 
 }  // namespace
 
@@ -60,7 +38,10 @@ TEST(SubmergedCylinderCase, CutDownRunGivesTheSecondOrderAmplitudeAndTheWaveleng
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ostringstream out, err;
-  ASSERT_EQ(app::run_segwave({"run", cylinder_case(dir, 8.0).string(), "--out", (dir / "run").string()}, out, err), 0)
+  ASSERT_EQ(app::run_segwave({"run", cylinder_case.string(), "--out", (dir / "run").string(), "--set",
+                              "free_surface.end_time=8.0", "--set", "free_surface.output_every=1000"},
+                             out, err),
+            0)
       << err.str();
   std::ifstream in(dir / "run" / "summary.json");
   const auto j = nlohmann::json::parse(in);
@@ -75,7 +56,7 @@ TEST(SubmergedCylinderCase, CutDownRunGivesTheSecondOrderAmplitudeAndTheWaveleng
   // The train is clearly above linear theory: the nonlinear correction is present.
   EXPECT_GT(A / linear, 1.3) << "A = " << A << " m";
   // Wavelength: linear 0.410 m; the discrete dispersion at 20 stations per wavelength
-  // (central differences, k about 4 % high) makes it about 4 % short.
+  // (central differences, k about 2 to 3 % high) makes it short (this run: -1.6 %).
   const double lambda = j["wavelength"].get<double>();
   EXPECT_NEAR(lambda / (2 * std::numbers::pi / k0), 1.0, 0.06) << "lambda = " << lambda << " m";
   RecordProperty("cylinder_amplitude_mm", std::to_string(A * 1e3));

@@ -1,13 +1,14 @@
 // The time-domain solver against the linear reference in the limit of small disturbance,
 // in the cut-down form of cases/linear_limit (README.md): the circular cylinder 0.4 m deep
-// at U = 1.0 m/s with the radius 0.05 and 0.035 m, on the coarse decks of 0.04 m stations
-// (cases/linear_limit/cut_a*.inp), ramp 4 s, run to 12 s. The downstream amplitude over
-// that of `segwave linear` for the same circle (both the sinusoid fit over the window
+// at U = 1.0 m/s with the radius 0.05 and 0.035 m, on the body-grid builder's circle with
+// 0.04 m surface spacing and 64 body points (cases/linear_limit/cut_down.toml, the radius
+// set with --set), ramp 4 s, run to 12 s. The downstream amplitude over that of
+// `segwave linear` for the same circle (both the sinusoid fit over the window
 // 0.6 < x < 2.2 m), extrapolated to a = 0 as r0 + r2 a^2: the nonlinear part r2 a^2 is
 // positive (second-order theory: the near field's products force the wave in phase) and
 // r0 is the solver's linear limit on this grid. Tolerances the full study beats (README:
-// 0.02 m stations, to 24 s); the coarse grid's own errors are the filter's damping and the
-// discrete dispersion of 16 stations per wavelength.
+// 0.02 m spacing, 128 body points, to 24 s); the coarse grid's own error is the discrete
+// dispersion of 16 stations per wavelength (its linear counterpart is 0.87 of linear theory).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,12 +62,12 @@ TEST(LinearLimit, ShrinkingCylinderTendsToTheLinearReference) {
   double ratio[2] = {}, wavelength[2] = {};
   for (int i = 0; i < 2; ++i) {
     const std::string tag = i == 0 ? "a0.05" : "a0.035";
-    const fs::path file = case_harness::case_variant(
-        study / "cut_down.toml", dir, "cut_" + tag + ".toml",
-        {{"input = ", "input = \"" + (study / ("cut_" + tag + ".inp")).string() + "\""},
-         {"radius = ", "radius = " + std::to_string(radii[i])}});
+    const std::string radius = std::to_string(radii[i]);
     std::ostringstream out, err;
-    ASSERT_EQ(segwave::app::run_segwave({"run", file.string(), "--out", (dir / tag).string()}, out, err), 0)
+    ASSERT_EQ(segwave::app::run_segwave({"run", (study / "cut_down.toml").string(), "--out", (dir / tag).string(),
+                                         "--set", "body_grid.radius=" + radius, "--set", "reference.radius=" + radius},
+                                        out, err),
+              0)
         << err.str();
     const auto j = case_harness::read_summary(dir / tag);
     ASSERT_EQ(j["status"], "completed");
@@ -81,10 +82,10 @@ TEST(LinearLimit, ShrinkingCylinderTendsToTheLinearReference) {
   const double l2 = (wavelength[0] - wavelength[1]) / (a0 - a1), l0 = wavelength[1] - l2 * a1;
   std::printf("extrapolated to a = 0: run / linear %.4f, r2 %.1f 1/m^2; wavelength %.4f m (%+.2f %%)\n", r0, r2, l0,
               100 * (l0 / lambda0 - 1));
-  // This grid (README, 2026-12-15): ratios 1.073 and 0.957, r0 = 0.845, r2 = 92 1/m^2;
-  // wavelength at a = 0 -3.7 % (16 stations per wavelength: k about 5 % high).
+  // This grid (README): ratios 1.105 and 0.992, r0 = 0.883, r2 = 89 1/m^2; wavelength at
+  // a = 0 -3.3 % (16 stations per wavelength: k about 4 % high).
   EXPECT_GT(r2, 0.0);
-  EXPECT_NEAR(r0, 1.0, 0.2);
+  EXPECT_NEAR(r0, 1.0, 0.15);
   EXPECT_NEAR(l0 / lambda0, 1.0, 0.05);
   RecordProperty("linear_limit_ratio", std::to_string(r0));
 }

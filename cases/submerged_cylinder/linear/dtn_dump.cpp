@@ -5,7 +5,8 @@
 //   line 3: w_b, W at the stations for phi_s = 0 and U = 1 (the body condition alone);
 //   then n lines, line j: W for phi_s = e_j and U = 0 (column j of the Dirichlet-to-
 //   Neumann matrix S).
-// W is computed as FlowSurfaceSolver::solve does at eta = 0: the variationally
+// The grid is the case's: a deck's generated grid, or a [body_grid] table's built grid with
+// its held layers. W is computed as FlowSurfaceSolver::solve does at eta = 0: the variationally
 // consistent flux R = K phi at the surface points over the lumped arc length. One
 // factorisation, right-hand sides in batches.
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "free_surface_case.hpp"
 #include "segwave/coupling/moving_grid.hpp"
@@ -27,7 +29,13 @@ int main(int argc, char** argv) {
   }
   try {
     const app::FreeSurfaceCase c = app::read_free_surface_case({argv[1], {}});
-    coupling::MovingGrid grid(c.spec, c.flow.surface, c.flow.generation);
+    // A [body_grid] case keeps its held near-body layers (as segwave run does); a deck case
+    // is generated from its spec.
+    const std::unique_ptr<coupling::MovingGrid> moving =
+        c.body_grid ? std::make_unique<coupling::MovingGrid>(c.body_grid->grid, c.body_grid->outer,
+                                                             c.body_grid->outer_point, c.flow.surface, c.flow.generation)
+                    : std::make_unique<coupling::MovingGrid>(c.spec, c.flow.surface, c.flow.generation);
+    const coupling::MovingGrid& grid = *moving;
     const grid::Linking& L = grid.linking();
     flow::BoundaryConditions bc(L.n_segments());
     bc.set(c.flow.body.sides, {flow::SideCondition::Kind::Body});

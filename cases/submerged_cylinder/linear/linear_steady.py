@@ -8,7 +8,7 @@ quadratic terms dropped and the grid at eta = 0:
     0 = S phi + U w_b - U D eta - nu eta + F eta
     0 = -U D phi - g eta - nu phi + F phi,         ends held at 0,
 D the stations' three-point derivative, nu the beaches, F = (smooth5 - I) / (filter_every dt)
-the 5-point filter as a damping rate (dt from the case's courant number as segwave run
+the 5- or 7-point filter (filter_points) as a damping rate (dt from the case's courant number as segwave run
 computes it). Its solution is what a linear run of the same grid tends to; the ratio of
 a `segwave run` result to it is the nonlinear effect on that grid. Prints the sinusoid
 fit over the case's [reference] window (as summary.json's downstream_amplitude) and its
@@ -56,8 +56,15 @@ def main():
         if fs.get("dt", 0.0) > 0:
             dt = fs["dt"]
         Fm = np.eye(n)
-        for j in range(2, n - 2):
-            Fm[j, j - 2:j + 3] = np.array([-1, 4, 10, 4, -1]) / 16.0
+        if fs.get("filter_points", 5) == 7:  # smooth7: 1 - ((1 - cos k dx) / 2)^3
+            for j in range(3, n - 3):
+                Fm[j, j - 3:j + 4] = np.array([1, -6, 15, 44, 15, -6, 1]) / 64.0
+            for j in (2, n - 3):  # the 5-point formula next to the ends
+                Fm[j, :] = 0
+                Fm[j, j - 2:j + 3] = np.array([-1, 4, 10, 4, -1]) / 16.0
+        else:  # smooth5: 1 - ((1 - cos k dx) / 2)^2
+            for j in range(2, n - 2):
+                Fm[j, j - 2:j + 3] = np.array([-1, 4, 10, 4, -1]) / 16.0
         N = N - (Fm - np.eye(n)) / (every * dt)
     D = np.zeros((n, n))
     for j in range(1, n - 1):

@@ -23,7 +23,7 @@ the refinement level k (every spacing / 2^k, body points n 2^k).
 Usage:
   /usr/bin/python3 cases/linear_limit/linear_limit.py [--out out/linear_limit] [--radii 0.05,0.035]
       [--dx 0.02] [--body-points 96] [--levels 0] [--speed 1.0] [--depth 0.4] [--ramp 6]
-      [--end-time 24] [--counterpart | --counterpart-only]
+      [--end-time 24] [--counterpart | --counterpart-only] [--upstream 6.0]
 (--dx, --body-points and --levels take lists: every combination is a grid.) Writes
 OUT/results.json and prints the tables of the README. A finished run (its summary.json
 present) or counterpart (its counterpart.csv) is not computed again.
@@ -59,9 +59,14 @@ def case_text(a, dx, n, level, args, output_every):
            "body_points": f"body_points = {n}", "level": f"level = {level}", "speed": f"speed = {args.speed}",
            "ramp": f"ramp = {args.ramp}", "end_time": f"end_time = {args.end_time}",
            "output_every": f"output_every = {output_every}"}
+    if args.upstream:  # the inflow, and the upstream beach's end with it
+        rep["upstream"] = f"upstream = {args.upstream}"
     for line in open(os.path.join(CYL, "submerged_cylinder.toml")):
         key = line.split("=")[0].strip()
-        out.append(rep[key] + "\n" if key in rep else line)
+        if args.upstream and line.startswith("end = -"):
+            out.append(f"end = {-args.upstream}\n")
+        else:
+            out.append(rep[key] + "\n" if key in rep else line)
     return "".join(out)
 
 
@@ -107,7 +112,7 @@ def counterpart(d, toml, k0, w0=0.6, w1=2.2):
 def one_run(out, a, grid, args):
     dx, n, level = grid
     h = dx / 2**level  # the surface spacing of the grid
-    d = os.path.join(out, f"dx{dx}_n{n}_k{level}_a{a}")
+    d = os.path.join(out, f"dx{dx}_n{n}_k{level}_a{a}" + (f"_up{args.upstream}" if args.upstream else ""))
     os.makedirs(d, exist_ok=True)
     toml = os.path.join(d, "case.toml")
     period = 2 * math.pi * args.speed / 9.81  # lambda / U
@@ -161,6 +166,8 @@ def main():
     ap.add_argument("--end-time", type=float, default=24.0)
     ap.add_argument("--counterpart", action="store_true")
     ap.add_argument("--counterpart-only", action="store_true")
+    ap.add_argument("--upstream", type=float, default=0.0,
+                    help="inflow at x = -UPSTREAM (m) with the upstream beach over -1 .. -UPSTREAM; 0: the case's")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     radii = [float(v) for v in args.radii.split(",")]

@@ -3,7 +3,7 @@
 per level of the body grid (level 0: level0_figures.csv, from sweep.toml's run; levels 1 and 2:
 SWEEP_DIR/sweep.csv of sweep_low.toml), with linear theory (linear_froude.csv).
 
-usage: plot_levels.py LOW_SWEEP_DIR [OUT.png]
+usage: plot_levels.py LOW_SWEEP_DIR|sweep_low.csv [OUT.png]
 """
 import csv
 import os
@@ -28,7 +28,8 @@ def main():
     pts = [(float(r["froude"]), int(r["level"]), float(r["train.wave_resistance_per_rho"]),
             float(r["last_quarter_mean.lift_coefficient"]))
            for r in rows_of(os.path.join(HERE, "level0_figures.csv"))]
-    for r in rows_of(os.path.join(low, "sweep.csv")):
+    table = low if os.path.isfile(low) else os.path.join(low, "sweep.csv")
+    for r in rows_of(table):
         if int(float(r["exit"])) != 0:
             continue
         pts.append((float(r["free_surface.speed"]) * F_OF_U, int(float(r["body_grid.level"])),
@@ -52,7 +53,7 @@ def main():
         ax.set_ylabel(label)
         if logy:
             ax.set_yscale("log")
-            ax.set_ylim(1e-9, 1e-2)
+            ax.set_ylim(1e-12, 1e-2)
         ax.grid(True, alpha=0.3)
     axes[0].legend(fontsize=8)
     fig.suptitle("NACA 0012, 5 deg, h/c = 1.034, t = 12 s: against the Froude number")

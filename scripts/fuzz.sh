@@ -3,8 +3,10 @@
 # lowest priority (the machine is shared):
 #
 #   scripts/fuzz.sh TARGET SECONDS     TARGET: deck, restart, toml_input, checkpoint,
-#                                      toml_unguarded (toml++ without the guard, for comparison)
-#   scripts/fuzz.sh all SECONDS        the four readers
+#                                      case_readers (the free-surface, steady, linear and
+#                                      algebraic case readers), toml_unguarded (toml++
+#                                      without the guard, for comparison)
+#   scripts/fuzz.sh all SECONDS        the five readers
 #
 # Builds the preset `fuzz` (clang, ASan + UBSan, assertions on) when needed, makes each
 # target's seed corpus from the project's cases and test data (restart files and
@@ -16,7 +18,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build/fuzz
-targets=(deck restart toml_input checkpoint)
+targets=(deck restart toml_input checkpoint case_readers)
 
 usage() { echo "usage: scripts/fuzz.sh {${targets[*]// /|}|all} SECONDS" >&2; exit 2; }
 [[ $# -eq 2 && $2 =~ ^[0-9]+$ ]] || usage
@@ -33,6 +35,11 @@ seeds() {
   case $1 in
     deck) find "$root/cases" "$root/tests/data" "$root/tests/bad_input/deck" -name '*.inp' ;;
     toml_input | toml_unguarded) find "$root/cases" "$root/tests/bad_input" -name '*.toml' ;;
+    case_readers)
+      # Not the cases that build a grid from [body_grid] (1 to 15 s a read here, in the
+      # builder): their tables are the other cases' and the bad-input files'.
+      find "$root/cases" -name '*.toml' -exec grep -L '^\[body_grid\]' {} +
+      find "$root/tests/bad_input"/{free_surface,body_grid,steady,linear,algebraic} -name '*.toml' ;;
     restart)
       local dir=$build/seeds/restart
       if [[ ! -d $dir ]]; then

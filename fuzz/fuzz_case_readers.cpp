@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <system_error>
 
-#include "case_readers.hpp"
+#include "algebraic_command.hpp"
 #include "free_surface_case.hpp"
 #include "fuzz_input.hpp"
+#include "linear_command.hpp"
+#include "run_command.hpp"
 #include "segwave/core/error.hpp"
 
 namespace {
@@ -70,8 +72,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const segwave::app::FreeSurfaceCase c = segwave::app::read_free_surface_case({file, {}});
     (void)segwave::app::case_id(c);
   });
-  rejecting_errors([&] { fuzz::read_steady_case(file); });
-  rejecting_errors([&] { fuzz::read_linear_case(file); });
-  rejecting_errors([&] { fuzz::read_algebraic_case(file); });
+  rejecting_errors([&] { segwave::app::check_steady_case(file); });
+  rejecting_errors([&] { segwave::app::check_linear_case(file); });
+  rejecting_errors([&] { segwave::app::check_algebraic_case(file); });
   return 0;
 }

@@ -165,6 +165,8 @@ int run(const Options& o, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
+void check_algebraic_case(const fs::path& file) { read_case(file.string()); }
+
 Subcommand add_algebraic_command(CLI::App& parent) {
   CLI::App* sub = parent.add_subcommand(
       "algebraic", "Multi-surface algebraic grid from a TOML case (the algebraic mesh generation report)");

@@ -287,6 +287,8 @@ int run_linear(const LinearOptions& opt, std::ostream& out) {
 
 }  // namespace
 
+void check_linear_case(const fs::path& file) { read_case(file); }
+
 Subcommand add_linear_command(CLI::App& parent) {
   auto opt = std::make_shared<LinearOptions>();
   CLI::App* sub = parent.add_subcommand(

@@ -476,6 +476,11 @@ class SteadyRun {
 
 }  // namespace
 
+void check_steady_case(const fs::path& file) {
+  const FlowCase c = read_case({file, {}});
+  if (!c.grid_file.empty()) check_against_grid(c, read_grid_input(c.grid_file), file.string());
+}
+
 Subcommand add_run_command(CLI::App& parent) {
   auto opt = std::make_shared<RunOptions>();
   CLI::App* sub = parent.add_subcommand(

@@ -8,24 +8,19 @@ last_quarter_mean.lift_coefficient (pressure).
 
 usage: make_reference.py [--segwave build/release/cases/segwave]   (about 2 min)
 """
-import argparse
 import csv
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "linear_reference"))
-from linear_runs import ROOT, SEGWAVE, run_case  # noqa: E402
+from linear_runs import arguments, run_case  # noqa: E402
 
 CHORD, U, G = 0.203, 0.8, 9.81
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--segwave", default=SEGWAVE)
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "linear_depth"))
-    ap.add_argument("--panels", type=int, default=512)
-    args = ap.parse_args()
+    args = arguments(__doc__.split("\n")[0], "linear_depth")
     rows = []
     for k in range(17):
         hc = 0.5 + 0.1 * k

@@ -1,4 +1,5 @@
 """Helpers shared by tables.py and figures.py: run `segwave linear` on a case text, save a figure."""
+import argparse
 import json
 import os
 import subprocess
@@ -6,6 +7,15 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SEGWAVE = os.path.join(ROOT, "build", "release", "cases", "segwave")
+
+
+def arguments(description, out_name):
+    """The options every linear-reference script takes (--segwave, --out under out/, --panels), parsed."""
+    ap = argparse.ArgumentParser(description=description)
+    ap.add_argument("--segwave", default=SEGWAVE)
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", out_name))
+    ap.add_argument("--panels", type=int, default=512)
+    return ap.parse_args()
 
 
 def run_case(segwave, out, name, text):

@@ -10,12 +10,11 @@ resistance sweep to cases/linear_reference/wave_resistance.csv and, with matplot
 plot to docs/figures/linear_wave_resistance.png. Every figure is the finest level's value
 with the error bar of the three levels count/4, count/2, count.
 """
-import argparse
 import csv
 import math
 import os
 
-from linear_runs import ROOT, SEGWAVE, run_case, save_figure
+from linear_runs import ROOT, arguments, run_case, save_figure
 
 G = 9.81
 CHORD = 0.203  # Duncan's chord (m)
@@ -47,11 +46,7 @@ def naca(digits, alpha, depth):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--segwave", default=SEGWAVE)
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "linear_tables"))
-    ap.add_argument("--panels", type=int, default=512)
-    args = ap.parse_args()
+    args = arguments(__doc__.split("\n")[0], "linear_tables")
     print(f"panels: {args.panels // 4}, {args.panels // 2}, {args.panels} (value +- GCI (observed order))\n")
 
     # Duncan's foil, and three chords deep.

@@ -50,5 +50,6 @@ void bind_grid(py::module_& m);
 void bind_distribution(py::module_& m);
 void bind_linear(py::module_& m);
 void bind_run(py::module_& m);
+void bind_study(py::module_& m);
 
 }  // namespace segwave::python

@@ -105,6 +105,7 @@ PYBIND11_MODULE(segwave, m) {
 
   segwave::python::bind_grid(m);
   segwave::python::bind_run(m);
+  segwave::python::bind_study(m);
   py::module_ distribution = m.def_submodule("distribution", "DPAC point distributions on [0, 1] (docs/curves.md)");
   segwave::python::bind_distribution(distribution);
   py::module_ linear = m.def_submodule("linear", "The linear free-surface reference (docs/linear_reference.md)");

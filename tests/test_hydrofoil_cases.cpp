@@ -121,8 +121,8 @@ TEST(TranslatingHydrofoilCase, ResumedLiftingRunEqualsTheUninterruptedRun) {
 TEST(DuncanCase, CutDownRunAgainstTheMeasuredProfile) {
   // The coarse level of the resolution study (level 0 of the body grid: 0.04 m surface
   // spacing, 96 body points, 7 220 points) to 8 s (the full case: level 1 to 12 s).
-  // Tolerances the full case on the make_deck.py deck beats (docs/validation.md: wavelength
-  // (zero-crossing) -9.7 %, first trough -13.6 %, first wave height -6.9 % against Duncan's
+  // Tolerances the full study beats (docs/validation.md, level 2 to 12 s: wavelength
+  // (zero-crossing) -8.0 %, first trough -10.3 %, first wave height -7.0 % against Duncan's
   // measurement); this run gives first trough -4.2 %, wave height -5.2 %, C_L 0.752 over
   // 6 to 8 s (its train is not yet steady near the end of the window).
   const fs::path dir = fresh("duncan");

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Computed steady wave profile behind the hydrofoil against Duncan's (1983) measurement.
 
-usage: plot_duncan.py duncan_profile.csv measured.txt out.png data_unit [LABEL=other.csv ...]
-  duncan_profile.csv: x_shifted (m, computed x plus the shift that aligns the first
+usage: plot_duncan.py [LABEL=]duncan_profile.csv measured.txt out.png data_unit [LABEL=other.csv ...]
+  duncan_profile.csv (optionally labelled): x_shifted (m, computed x plus the shift that aligns the first
   troughs), eta (m); measured.txt: x, eta in data_unit metres (comment lines '#');
   further LABEL=file.csv profiles (e.g. other resolutions) are drawn beside it.
 """
@@ -29,7 +29,10 @@ def main():
                 es.append(float(row["eta"]) * 100)
         return xs, es
 
-    xc, ec = profile(sys.argv[1])
+    main_label, main_file = "segwave", sys.argv[1]
+    if "=" in main_file:
+        main_label, main_file = main_file.split("=", 1)
+    xc, ec = profile(main_file)
     others = [(a.split("=", 1)[0], profile(a.split("=", 1)[1])) for a in sys.argv[5:]]
     xm, em = [], []
     with open(sys.argv[2]) as f:
@@ -41,7 +44,7 @@ def main():
     fig, ax = plt.subplots(figsize=(10, 3.5))
     lo, hi = min(xm) - 20, max(xm) + 20
     sel = [(x, e) for x, e in zip(xc, ec) if lo <= x <= hi]
-    ax.plot([p[0] for p in sel], [p[1] for p in sel], "k-", lw=1.2, label="segwave (aligned on the first trough)")
+    ax.plot([p[0] for p in sel], [p[1] for p in sel], "k-", lw=1.2, label=main_label + " (aligned on the first trough)")
     for (label, (xo, eo)), style in zip(others, ["--", ":", "-."]):
         sel_o = [(x, e) for x, e in zip(xo, eo) if lo <= x <= hi]
         ax.plot([p[0] for p in sel_o], [p[1] for p in sel_o], style, color="0.4", lw=1, label=label)

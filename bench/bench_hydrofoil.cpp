@@ -8,10 +8,12 @@
 // (regeneration to 1e-5 m, the 7-point filter every 5 steps). The second argument is the
 // Laplace method: 0 every stage factorised (LaplaceMethod::Factorise, the reference), 1
 // conjugate gradients preconditioned by a kept factorisation (KeptFactorCg, the default).
-// Release build:
+// SEGWAVE_GRID_PREDICTION=d sets FlowSurfaceOptions::grid_prediction (0: the regeneration starts
+// from the last grid), SEGWAVE_PROJECTION=k the conjugate gradients' projection depth. Release build:
 //   build/release/bench/bench_hydrofoil --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "segwave/coupling/flow_surface.hpp"
@@ -33,6 +35,8 @@ void step_cost(benchmark::State& state) {
                   {2, grid::Side::South}};
   o.body.cut = {{2, grid::Side::East}, {9, grid::Side::South}};
   o.generation.tolerance = 1e-5;  // as the hydrofoil cases
+  if (const char* e = std::getenv("SEGWAVE_GRID_PREDICTION")) o.grid_prediction = std::atoi(e);
+  if (const char* e = std::getenv("SEGWAVE_PROJECTION")) o.laplace.projection_depth = std::atoi(e);
   o.laplace.method = state.range(1) == 0 ? flow::LaplaceMethod::Factorise : flow::LaplaceMethod::KeptFactorCg;
   FreeSurfaceParameters p;
   p.speed = speed_history(0.8, 0.0);

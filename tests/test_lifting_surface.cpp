@@ -3,11 +3,13 @@
 // bookkeeping (Kelvin: the jump far downstream stays 0 until the starting vortex arrives).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "segwave/coupling/flow_surface.hpp"
+#include "segwave/coupling/free_surface.hpp"
 #include "segwave/grid/deck.hpp"
 
 namespace segwave {
@@ -139,6 +141,63 @@ TEST(LiftingSurface, LiftAfterAnImpulsiveStartFollowsWagner) {
   for (std::size_t k = 1; k < gamma_ratio.size(); ++k)
     EXPECT_GE(gamma_ratio[k], gamma_ratio[k - 1] - 1e-9) << "step " << k;
   EXPECT_LT(gamma_ratio.back(), 1.0);
+}
+
+// The regeneration started from the grid predicted from the last converged grids
+// (MovingGrid::set_prediction) against the start from the last grid, on the coarse Duncan
+// grid after an impulsive start (waves, circulation, the cases' regeneration tolerance
+// 1e-5 m): both grids pass the same convergence test, so both runs give the flow of a run
+// regenerated to 1e-7 m to the same accuracy, while the predicted start needs fewer chord
+// iterations.
+TEST(LiftingSurface, PredictedGridStartAgreesWithinTheToleranceInFewerIterations) {
+  struct Run {
+    FreeSurfaceState s;
+    double iterations_per_stage = 0.0;
+  };
+  auto run = [](int prediction, double tolerance) {
+    FlowSurfaceOptions o = hydrofoil_options();
+    o.generation.tolerance = tolerance;
+    o.grid_prediction = prediction;
+    FlowSurfaceSolver solver(
+        grid::read_deck(std::string(SEGWAVE_SOURCE_DIR) + "/cases/duncan1983/resolution/coarse.inp").spec, o);
+    coupling::FreeSurfaceParameters p;
+    p.speed = coupling::speed_history(U, 0.0);
+    p.beaches = {{2.5, 4.0, 4.0}, {-1.0, -2.0, 3.0}};
+    coupling::FreeSurfaceIntegrator rk(solver, p);
+    Run r{still(solver)};
+    const double dt = coupling::stable_time_step(r.s.x, p.gravity, U, 0.5);
+    for (int n = 0; n < 40; ++n) rk.step(r.s, dt);
+    r.iterations_per_stage =
+        static_cast<double>(solver.timing().grid_iterations) / static_cast<double>(solver.timing().stages);
+    return r;
+  };
+  const Run plain = run(0, 1e-5), predicted = run(4, 1e-5), reference = run(0, 1e-7);
+  auto difference = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+    return d;
+  };
+  // Each run's difference from the one regenerated to 1e-7 m.
+  const double eta_plain = difference(plain.s.eta, reference.s.eta);
+  const double eta_predicted = difference(predicted.s.eta, reference.s.eta);
+  const double phi_plain = difference(plain.s.phi_s, reference.s.phi_s);
+  const double phi_predicted = difference(predicted.s.phi_s, reference.s.phi_s);
+  const double gamma_plain = std::abs(plain.s.circulation - reference.s.circulation);
+  const double gamma_predicted = std::abs(predicted.s.circulation - reference.s.circulation);
+  std::printf("differences from the run regenerated to 1e-7 m, from the last grid / predicted:\n"
+              "  eta %.3e / %.3e m, phi_s %.3e / %.3e m^2/s, Gamma %.3e / %.3e m^2/s (Gamma %.4e)\n"
+              "chord iterations per stage: %.3f from the last grid, %.3f predicted\n",
+              eta_plain, eta_predicted, phi_plain, phi_predicted, gamma_plain, gamma_predicted,
+              reference.s.circulation, plain.iterations_per_stage, predicted.iterations_per_stage);
+  EXPECT_GT(*std::max_element(plain.s.eta.begin(), plain.s.eta.end()), 1e-3);  // waves were made
+  // Both starts give the better converged run's surface and circulation to 1e-6 relative
+  // (the agreement asked of a case's figures).
+  const double eta_max = difference(reference.s.eta, std::vector<double>(reference.s.eta.size(), 0.0));
+  const double phi_max = difference(reference.s.phi_s, std::vector<double>(reference.s.phi_s.size(), 0.0));
+  for (const double d : {eta_plain, eta_predicted}) EXPECT_LT(d, 1e-6 * eta_max);
+  for (const double d : {phi_plain, phi_predicted}) EXPECT_LT(d, 1e-6 * phi_max);
+  for (const double d : {gamma_plain, gamma_predicted}) EXPECT_LT(d, 1e-6 * std::abs(reference.s.circulation));
+  EXPECT_LT(predicted.iterations_per_stage, 0.75 * plain.iterations_per_stage);
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ FlowSurfaceSolver::FlowSurfaceSolver(std::unique_ptr<MovingGrid> grid, FlowSurfa
 }
 
 void FlowSurfaceSolver::set_up_problem() {
+  grid_->set_prediction(options_.grid_prediction);
   const grid::Linking& L = grid_->linking();
   flow::BoundaryConditions bc(L.n_segments());
   for (const grid::SideRef& s : options_.body.sides)

@@ -5,10 +5,16 @@
 #include <numeric>
 #include <sstream>
 
+#include <Eigen/Dense>
+
 #include "segwave/core/error.hpp"
 #include "segwave/grid/quality.hpp"
 
 namespace segwave::coupling {
+namespace {
+// Relative singular value below which a direction of the grid prediction is dropped.
+constexpr double kPredictionCut = 1e-2;
+}  // namespace
 
 MovingGrid::MovingGrid(grid::GridSpec spec, const std::vector<grid::SideRef>& surface, grid::GenerationOptions options)
     : spec_(std::move(spec)),
@@ -99,36 +105,104 @@ void MovingGrid::start(const std::vector<grid::SideRef>& surface) {
   orientation_ = q.orientation;
 }
 
+void MovingGrid::set_prediction(int depth) {
+  prediction_depth_ = depth;
+  while (static_cast<int>(converged_.size()) > std::max(depth, 0)) converged_.pop_back();
+}
+
+bool MovingGrid::predict(const std::vector<double>& eta, grid::Coordinates& part) const {
+  const std::size_t m = converged_.size();
+  if (prediction_depth_ < 2 || m < 2) return false;
+  const Converged& c0 = converged_.front();
+  const Eigen::Index ns = static_cast<Eigen::Index>(eta.size()), nc = static_cast<Eigen::Index>(m - 1);
+  Eigen::MatrixXd d(ns, nc);
+  Eigen::VectorXd e(ns);
+  for (Eigen::Index k = 0; k < ns; ++k) {
+    e[k] = eta[k] - c0.eta[k];
+    for (Eigen::Index i = 0; i < nc; ++i) d(k, i) = converged_[i + 1].eta[k] - c0.eta[k];
+  }
+  // Least squares by the SVD; directions with a singular value below kPredictionCut of the
+  // largest are dropped (they would amplify the grids' own convergence error).
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(d, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(kPredictionCut);
+  const Eigen::VectorXd c = svd.solve(e);
+  if (!c.allFinite()) return false;
+  for (std::size_t g = 0; g < part.x.size(); ++g) {
+    double x = c0.xy.x[g], y = c0.xy.y[g];
+    for (Eigen::Index i = 0; i < nc; ++i) {
+      x += c[i] * (converged_[i + 1].xy.x[g] - c0.xy.x[g]);
+      y += c[i] * (converged_[i + 1].xy.y[g] - c0.xy.y[g]);
+    }
+    part.x[g] = x;
+    part.y[g] = y;
+  }
+  return true;
+}
+
+grid::GenerationResult MovingGrid::generate_part(grid::Coordinates& part, const std::vector<double>& eta) {
+  if (outer_) {
+    Outer& o = *outer_;
+    for (std::size_t k = 0; k < ids_.size(); ++k) part.y[o.stations[k]] = eta[k];
+    if (o.controlled) o.control = grid::control_functions(o.spec, o.linking, part);
+    return o.generator.generate(o.control, part, options_);
+  }
+  for (std::size_t k = 0; k < ids_.size(); ++k) part.y[ids_[k]] = eta[k];
+  // The control follows the surface only if it is defined from moving sides.
+  if (controlled_) control_ = grid::control_functions(spec_, linking_, part);
+  return generator_.generate(control_, part, options_);
+}
+
+grid::Coordinates MovingGrid::whole_grid(const grid::Coordinates& part, const std::vector<double>& eta) const {
+  if (!outer_) return part;
+  // Held points: the outer part placed in the whole grid.
+  grid::Coordinates whole = xy_;
+  for (std::size_t k = 0; k < ids_.size(); ++k) whole.y[ids_[k]] = eta[k];
+  for (std::size_t g = 0; g < outer_->point.size(); ++g)
+    if (const int o = outer_->point[g]; o >= 0) whole.x[g] = part.x[o], whole.y[g] = part.y[o];
+  return whole;
+}
+
 grid::GenerationResult MovingGrid::regenerate(const std::vector<double>& eta) {
   SEGWAVE_REQUIRE(eta.size() == ids_.size(),
                   "free surface: " << eta.size() << " elevations for " << ids_.size() << " stations");
-  grid::Coordinates trial = xy_;
-  for (std::size_t k = 0; k < ids_.size(); ++k) trial.y[ids_[k]] = eta[k];
-  grid::Coordinates outer_trial;
+  const grid::Coordinates& last = outer_ ? outer_->xy : xy_;  // the regenerated part's last grid
+  grid::Coordinates part = last, trial;
   grid::GenerationResult r;
-  if (outer_) {  // held points: generate the outer part, then place it in the whole grid
-    Outer& o = *outer_;
-    outer_trial = o.xy;
-    for (std::size_t k = 0; k < ids_.size(); ++k) outer_trial.y[o.stations[k]] = eta[k];
-    if (o.controlled) o.control = grid::control_functions(o.spec, o.linking, outer_trial);
-    r = o.generator.generate(o.control, outer_trial, options_);
-    for (std::size_t g = 0; g < o.point.size(); ++g)
-      if (o.point[g] >= 0) trial.x[g] = outer_trial.x[o.point[g]], trial.y[g] = outer_trial.y[o.point[g]];
-  } else {
-    // The control follows the surface only if it is defined from moving sides.
-    if (controlled_) control_ = grid::control_functions(spec_, linking_, trial);
-    r = generator_.generate(control_, trial, options_);
+  int failed_iterations = 0;  // of a predicted start the generator failed from
+  bool done = false;
+  if (predict(eta, part)) {
+    try {
+      r = generate_part(part, eta);
+      if (r.converged) {
+        trial = whole_grid(part, eta);
+        done = !grid::has_folded_cell(linking_, trial, orientation_);
+      }
+    } catch (const NumericalError&) {
+    }
+    if (!done) {
+      failed_iterations = r.iterations;
+      part = last;
+    }
   }
-  if (!r.converged)
-    throw NumericalError("free-surface grid: regeneration did not converge in " + std::to_string(r.iterations) +
-                         " iterations (last change " + std::to_string(r.history.back().max_change) + ")");
-  if (grid::has_folded_cell(linking_, trial, orientation_)) {
-    const grid::GridQuality q = grid::grid_quality(spec_, linking_, trial);
-    throw NumericalError("free-surface grid folds: " + std::to_string(q.overall.n_folded) + " cells, the worst at " +
-                         q.overall.worst_cell);
+  if (!done) {
+    r = generate_part(part, eta);
+    r.iterations += failed_iterations;
+    if (!r.converged)
+      throw NumericalError("free-surface grid: regeneration did not converge in " + std::to_string(r.iterations) +
+                           " iterations (last change " + std::to_string(r.history.back().max_change) + ")");
+    trial = whole_grid(part, eta);
+    if (grid::has_folded_cell(linking_, trial, orientation_)) {
+      const grid::GridQuality q = grid::grid_quality(spec_, linking_, trial);
+      throw NumericalError("free-surface grid folds: " + std::to_string(q.overall.n_folded) + " cells, the worst at " +
+                           q.overall.worst_cell);
+    }
   }
   xy_ = std::move(trial);
-  if (outer_) outer_->xy = std::move(outer_trial);
+  if (outer_) outer_->xy = part;
+  if (prediction_depth_ >= 2) {
+    if (static_cast<int>(converged_.size()) >= prediction_depth_) converged_.pop_back();
+    converged_.push_front({eta, std::move(part)});
+  }
   return r;
 }
 
@@ -153,6 +227,7 @@ void MovingGrid::restore(const grid::Coordinates& xy, const std::string& source)
 }
 
 void MovingGrid::drop_factorisation() {
+  converged_.clear();
   generator_.drop_factorisation();
   if (outer_) outer_->generator.drop_factorisation();
 }

@@ -54,6 +54,9 @@ struct FlowSurfaceOptions {
   /// circulation at every stage.
   flow::LiftingBody body;
   grid::GenerationOptions generation;     ///< grid regeneration at every stage
+  /// Converged grids the regeneration's start is predicted from (MovingGrid::set_prediction;
+  /// below 2: the last grid).
+  int grid_prediction = 4;
   flow::LaplaceSolveOptions laplace;      ///< the Laplace solves of every stage
 };
 

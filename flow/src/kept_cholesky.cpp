@@ -149,8 +149,8 @@ void KeptCholesky::project(int column, const double* b, double* x, double* r) {
     Eigen::VectorXd vb(k);
     for (int i = 0; i < k; ++i) {
       vb[i] = dot(h[i].x.data(), b, n_);
-      for (int j = 0; j <= i; ++j)
-        g(i, j) = g(j, i) = 0.5 * (dot(h[i].x.data(), h[j].b.data(), n_) + dot(h[j].x.data(), h[i].b.data(), n_));
+      g(i, i) = h[i].self;
+      for (int j = 0; j < i; ++j) g(i, j) = g(j, i) = h[j].gram[static_cast<std::size_t>(i - j - 1)];
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(g);
     const double top = eig.eigenvalues().cwiseAbs().maxCoeff();
@@ -179,6 +179,12 @@ void KeptCholesky::remember(int nrhs, const double* b, const double* x, int dept
     h.front().x.assign(x + c * n, x + (c + 1) * n);
     h.front().b.assign(b + c * n, b + (c + 1) * n);
     if (static_cast<int>(h.size()) > depth) h.resize(static_cast<std::size_t>(depth));
+    // The new solve's Gram entries with itself and the older ones (project()'s G).
+    Solved& s = h.front();
+    s.self = 0.5 * (dot(s.x.data(), s.b.data(), n_) + dot(s.x.data(), s.b.data(), n_));
+    s.gram.resize(h.size() - 1);
+    for (std::size_t m = 1; m < h.size(); ++m)
+      s.gram[m - 1] = 0.5 * (dot(h[m].x.data(), s.b.data(), n_) + dot(s.x.data(), h[m].b.data(), n_));
   }
 }
 

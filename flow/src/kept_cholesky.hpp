@@ -86,6 +86,11 @@ class KeptCholesky {
   std::vector<double> r_, z_, p_, q_;
   struct Solved {
     std::vector<double> x, b;  ///< a solution and its right-hand side
+    /// The projection's Gram entries (x_i . b_j + x_j . b_i) / 2 of this solve with itself
+    /// and with the solves older than it, gram[m] with the one m + 1 places older (made
+    /// once, when the solve is remembered).
+    double self = 0.0;
+    std::vector<double> gram;
   };
   std::vector<std::vector<Solved>> history_;  ///< per column, the last solves (newest first)
   KeptCholeskyCounts counts_;

@@ -117,6 +117,61 @@ TEST(BodyGridEnvelope, EveryDepthIncidenceThicknessAndCylinderGenerates) {
     }
 }
 
+// The circle over the users' envelope, 0.4 m deep in the cylinder cases' domain (-2.5 .. 4 m,
+// the bottom at -1.2 m): a/h 0.05 to 0.3 with body points 64 to 384 and surface spacings
+// 0.04 to 0.01 m, each family on levels 0 and 1 (level 1 doubles the body points and halves
+// the spacing), and the weak cylinder a = 0.025 m with 384 body points. Every grid
+// generates and folds nowhere; the body points are uniform in angle (every chord between
+// neighbours 2 a sin(pi / N)); the cells on the body are near rectangles (scaled Jacobian
+// above 0.99: the first layer is twice the body spacing, the normals radial), and every cell
+// has a scaled Jacobian above 0.05 (the smallest measured, at the ring's five-sided
+// junctions, 0.09 at 384 body points: docs/grid.md).
+TEST(BodyGridEnvelope, CircleOverBodyPointsAndSurfaceSpacingsGenerates) {
+  struct Family {
+    double a, surface_spacing;
+    int body_points;
+    std::vector<int> levels;
+  };
+  const std::vector<Family> families{
+      {0.02, 0.04, 192, {0, 1}},  // a/h 0.05: 192 and 384 body points, 0.04 and 0.02 m
+      {0.04, 0.02, 64, {0, 1}},   // a/h 0.1: 64 and 128, 0.02 and 0.01 m
+      {0.05, 0.04, 96, {0, 1}},   // the submerged-cylinder case's body
+      {0.08, 0.04, 128, {0, 1}},  // a/h 0.2: 128 and 256
+      {0.12, 0.02, 96, {0, 1}},   // a/h 0.3: 96 and 192, 0.02 and 0.01 m
+      {0.025, 0.04, 384, {0}},    // the weak cylinder
+  };
+  for (const Family& f : families)
+    for (int level : f.levels) {
+      BodyGridParameters p;
+      p.section.kind = grid::SectionShape::Kind::Circle;
+      p.chord = 2 * f.a, p.depth = 0.4, p.incidence_deg = 0, p.upstream = 2.5, p.downstream = 4.0, p.bottom = 1.2;
+      p.surface_spacing = f.surface_spacing, p.body_points = f.body_points, p.level = level;
+      SCOPED_TRACE("a " + std::to_string(f.a) + ", surface spacing " + std::to_string(f.surface_spacing) + ", " +
+                   std::to_string(f.body_points) + " body points, level " + std::to_string(level));
+      BodyGrid g;
+      ASSERT_NO_THROW(g = grid::build_body_grid(p));
+      const auto& q = g.quality;
+      std::printf("circle a %.3f, a/h %.4f, level %d: %6d points, %3d body points, spacing %.4f m, ring %d %d %d %d %d; "
+                  "min scaled J %.4f (%s), on the body %.4f; %d iterations\n",
+                  f.a, f.a / 0.4, level, g.grid.linking.n_points(), g.layout.body_points, g.layout.surface_spacing,
+                  g.layout.ring_intervals[0], g.layout.ring_intervals[1], g.layout.ring_intervals[2],
+                  g.layout.ring_intervals[3], g.layout.ring_intervals[4], q.grid.overall.min_scaled_jacobian,
+                  q.grid.overall.worst_scaled_cell.c_str(), q.body_cells.min_scaled_jacobian,
+                  g.grid.generation.iterations);
+      EXPECT_EQ(g.layout.body_points, f.body_points << level);
+      EXPECT_FALSE(q.grid.folded());
+      EXPECT_GE(q.body_cells.min_scaled_jacobian, 0.99);
+      EXPECT_GE(q.grid.overall.min_scaled_jacobian, 0.05);
+      const auto body = chain(g, g.roles.body);
+      ASSERT_EQ(static_cast<int>(body.size()), g.layout.body_points);
+      const double chord = 2 * f.a * std::sin(std::numbers::pi / g.layout.body_points);
+      double worst = 0;
+      for (std::size_t m = 0; m < body.size(); ++m)
+        worst = std::max(worst, std::abs(dist(body[m], body[(m + 1) % body.size()]) / chord - 1));
+      EXPECT_LT(worst, 1e-9);
+    }
+}
+
 // Levels 0, 1 and 2: body points, surface stations and the layer rows double; the level-0
 // body, surface, inflow, outflow and bottom points are every other level-1 point; the uniform
 // surface and bottom spacings halve exactly, every stretched spacing halves to within the

@@ -194,36 +194,58 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
                                fmt(T) + " less than one surface spacing (" + fmt(dx) + ") is left");
 
   // ---- body zones (level 0)
+  // The ring's upper segment sends its grid lines up the top block to the surface, so its
+  // intervals are the surface stations above it.
   const double s_le = sec.leading_edge();
-  // The surfaces' middles, centred at mid-chord: the upper one's grid lines run up the top
-  // block to the surface, so its intervals are the surface stations above it; the top block
-  // widens upwards by up to its height (about 27 degrees a side) and at most 4 times. Its
-  // half-width is the largest (up to a quarter chord) whose body spacing stays within 3 times
-  // the body's mean spacing.
-  struct Middle {
-    double s_from, s_to;
-    int n;
-    double width, centre;
-  };
-  auto middle = [&](double half) {
-    Middle m{sec.sigma_at_chord_fraction(0.5 - half, FoilSurface::Upper),
-            sec.sigma_at_chord_fraction(0.5 + half, FoilSurface::Upper), 0, 0, 0};
-    const Point a0 = sec.at(m.s_from), a1 = sec.at(m.s_to);
-    m.width = std::abs(a1.x - a0.x);
-    m.centre = 0.5 * (a0.x + a1.x);
-    const double surface_width = std::min(m.width + std::max(top_height, 0.0), 4.0 * m.width);
-    m.n = std::max(2, static_cast<int>(std::lround(surface_width / dx)));
-    return m;
-  };
+  const bool circle = prm.section.kind == SectionShape::Kind::Circle;
   const double mean_spacing = L / prm.body_points;
+  int n_mid = 0;          // intervals of the ring's upper segment
+  double x_centre = 0;    // of the top block
+  double s_u = 0, e = 0;  // body spacing in the upper segment; the smallest body spacing
   double half = kMiddleHalfWidth;
-  Middle um = middle(half);
-  while (half > 0.02 && (um.s_to - um.s_from) / um.n > kMiddleSpacing * mean_spacing) um = middle(half *= 0.95);
-  const double s_uf = um.s_from, s_ut = um.s_to;
-  const double s_lf = sec.sigma_at_chord_fraction(0.5 - half, FoilSurface::Lower);
-  const double s_lt = sec.sigma_at_chord_fraction(0.5 + half, FoilSurface::Lower);
-  const int n_mid = um.n;
-  const double x_centre = um.centre;
+  double s_uf = 0, s_ut = 0, s_lf = 0, s_lt = 0;
+  // The circle's width at the layers' top (radius a + T) of an arc of n uniform intervals.
+  const double radius = 0.5 * c, layer_radius = radius + T;
+  auto arc_width = [&](int n) {
+    return 2.0 * layer_radius * std::sin(std::min(0.5 * n * mean_spacing / radius, 0.5 * std::numbers::pi));
+  };
+  if (circle) {
+    // The circle: uniform spacing L / body_points all round. The top block widens from the
+    // upper segment's arc at the layers' top to the surface by up to its height (about 27
+    // degrees a side); its intervals are the most surface stations that allows, at least 2
+    // and at most a quarter of the circle.
+    n_mid = 2;
+    while (n_mid + 1 <= prm.body_points / 4 && (n_mid + 1) * dx <= arc_width(n_mid + 1) + top_height) ++n_mid;
+    x_centre = sec.at(0.75 * L).x;
+    s_u = e = mean_spacing;
+  } else {
+    // The foil: the surfaces' middles, centred at mid-chord; the top block widens upwards by
+    // up to its height (about 27 degrees a side) and at most 4 times. Its half-width is the
+    // largest (up to a quarter chord) whose body spacing stays within 3 times the body's mean
+    // spacing.
+    struct Middle {
+      double s_from, s_to;
+      int n;
+      double width, centre;
+    };
+    auto middle = [&](double h) {
+      Middle m{sec.sigma_at_chord_fraction(0.5 - h, FoilSurface::Upper),
+               sec.sigma_at_chord_fraction(0.5 + h, FoilSurface::Upper), 0, 0, 0};
+      const Point a0 = sec.at(m.s_from), a1 = sec.at(m.s_to);
+      m.width = std::abs(a1.x - a0.x);
+      m.centre = 0.5 * (a0.x + a1.x);
+      const double surface_width = std::min(m.width + std::max(top_height, 0.0), 4.0 * m.width);
+      m.n = std::max(2, static_cast<int>(std::lround(surface_width / dx)));
+      return m;
+    };
+    Middle um = middle(half);
+    while (half > 0.02 && (um.s_to - um.s_from) / um.n > kMiddleSpacing * mean_spacing) um = middle(half *= 0.95);
+    s_uf = um.s_from, s_ut = um.s_to;
+    s_lf = sec.sigma_at_chord_fraction(0.5 - half, FoilSurface::Lower);
+    s_lt = sec.sigma_at_chord_fraction(0.5 + half, FoilSurface::Lower);
+    n_mid = um.n;
+    x_centre = um.centre;
+  }
   d.left = static_cast<int>(std::lround((x_centre - x0) / dx - 0.5 * n_mid));
   d.right = d.surface - d.left - n_mid;
   need(d.left >= 3, "the inflow at x = " + fmt(x0) + " is " + std::to_string(d.left) +
@@ -232,60 +254,87 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
                          " surface spacings downstream of the top block (need >= 3): increase downstream");
   if (!problems.empty()) throw InputError(source, std::move(problems));
 
-  const double A_lte = s_lt, A_lmid = s_lf - s_lt, A_lle = s_le - s_lf;
-  const double A_ule = s_uf - s_le, A_umid = s_ut - s_uf, A_ute = L - s_ut;
-  // End zones: n intervals over a length A ending at the middle's spacing s; with the end
-  // spacing e = A^2 / (n^2 s) Vinokur's stretching is the rational one (B = 1): the spacing
-  // grows monotonically from e to s. Counts in proportion to A / sqrt(s) give every end zone
-  // the same end spacing.
-  const double s_u = A_umid / n_mid, s_l = A_lmid / n_mid;
-  const std::array<double, 4> zone_length{A_lte, A_lle, A_ule, A_ute}, zone_mid{s_l, s_l, s_u, s_u};
-  const int n_ends = prm.body_points - 2 * n_mid;
-  need(n_ends >= 12, "body_points = " + std::to_string(prm.body_points) + " leaves " + std::to_string(n_ends) +
-                         " intervals for the leading- and trailing-edge zones after the surfaces' middles (" +
-                         std::to_string(n_mid) + " each, set by surface spacing " + fmt(dx) +
-                         "): need >= 12; give more body points or a coarser surface_spacing");
-  if (!problems.empty()) throw InputError(source, std::move(problems));
-  std::array<int, 4> ends{};
-  {
-    std::array<double, 4> want{};
-    double sum = 0;
-    for (int z = 0; z < 4; ++z) sum += want[z] = zone_length[z] / std::sqrt(zone_mid[z]);
-    int used = 0;
-    for (int z = 0; z < 4; ++z) used += ends[z] = std::max(3, static_cast<int>(std::floor(n_ends * want[z] / sum)));
-    while (used < n_ends) {  // largest remainders
-      int best = 0;
-      double gap = -1e300;
-      for (int z = 0; z < 4; ++z)
-        if (n_ends * want[z] / sum - ends[z] > gap) gap = n_ends * want[z] / sum - ends[z], best = z;
-      ++ends[best], ++used;
+  if (circle) {
+    // The lower segment, centred at the bottom of the circle, sends its lines down the bottom
+    // block, whose south side takes the bottom's uniform stations: the block widens by up to
+    // its height, as the top block. The front segment takes the arc between the lower and
+    // upper segments round the leading edge (x = -a), the rear segments the arc from the upper
+    // segment round to the trailing edge (x = a, the cut) and on to the lower segment.
+    const int N = prm.body_points;
+    auto bottom_width = [&](int n) { return n * (x1 - x0) / (d.left + n + d.right); };
+    int n_low = 2;
+    while (n_low + 1 <= N / 4 && bottom_width(n_low + 1) <= arc_width(n_low + 1) + bottom_height) ++n_low;
+    const int i_low = static_cast<int>(std::lround(0.25 * N - 0.5 * n_low));
+    const int i_up = static_cast<int>(std::lround(0.75 * N - 0.5 * n_mid));
+    const int i_le = N / 2;
+    d.rear_lower = i_low;
+    d.front_lower = i_le - i_low - n_low;
+    d.ring[kRearBelow] = i_low;
+    d.ring[kLower] = n_low;
+    d.ring[kFront] = i_up - i_low - n_low;
+    d.ring[kUpper] = n_mid;
+    d.ring[kRearAbove] = N - i_up - n_mid;
+    const std::array<int, 7> at{0, i_low, i_low + n_low, i_le, i_up, i_up + n_mid, N};
+    for (int z = 0; z < 6; ++z)
+      d.body[z] = Piece{at[z] * mean_spacing, at[z + 1] * mean_spacing, at[z + 1] - at[z], 0, 0, true};
+    d.end_spacing = e;
+  } else {
+    const double A_lte = s_lt, A_lmid = s_lf - s_lt, A_lle = s_le - s_lf;
+    const double A_ule = s_uf - s_le, A_umid = s_ut - s_uf, A_ute = L - s_ut;
+    // End zones: n intervals over a length A ending at the middle's spacing s; with the end
+    // spacing e = A^2 / (n^2 s) Vinokur's stretching is the rational one (B = 1): the spacing
+    // grows monotonically from e to s. Counts in proportion to A / sqrt(s) give every end zone
+    // the same end spacing.
+    s_u = A_umid / n_mid;
+    const double s_l = A_lmid / n_mid;
+    const std::array<double, 4> zone_length{A_lte, A_lle, A_ule, A_ute}, zone_mid{s_l, s_l, s_u, s_u};
+    const int n_ends = prm.body_points - 2 * n_mid;
+    need(n_ends >= 12, "body_points = " + std::to_string(prm.body_points) + " leaves " + std::to_string(n_ends) +
+                           " intervals for the leading- and trailing-edge zones after the surfaces' middles (" +
+                           std::to_string(n_mid) + " each, set by surface spacing " + fmt(dx) +
+                           "): need >= 12; give more body points or a coarser surface_spacing");
+    if (!problems.empty()) throw InputError(source, std::move(problems));
+    std::array<int, 4> ends{};
+    {
+      std::array<double, 4> want{};
+      double sum = 0;
+      for (int z = 0; z < 4; ++z) sum += want[z] = zone_length[z] / std::sqrt(zone_mid[z]);
+      int used = 0;
+      for (int z = 0; z < 4; ++z) used += ends[z] = std::max(3, static_cast<int>(std::floor(n_ends * want[z] / sum)));
+      while (used < n_ends) {  // largest remainders
+        int best = 0;
+        double gap = -1e300;
+        for (int z = 0; z < 4; ++z)
+          if (n_ends * want[z] / sum - ends[z] > gap) gap = n_ends * want[z] / sum - ends[z], best = z;
+        ++ends[best], ++used;
+      }
+      while (used > n_ends) {
+        int best = 0;
+        for (int z = 1; z < 4; ++z)
+          if (ends[z] > ends[best]) best = z;
+        --ends[best], --used;
+      }
     }
-    while (used > n_ends) {
-      int best = 0;
-      for (int z = 1; z < 4; ++z)
-        if (ends[z] > ends[best]) best = z;
-      --ends[best], --used;
-    }
+    auto end_spacing = [&](int z) {
+      return zone_length[z] * zone_length[z] / (static_cast<double>(ends[z]) * ends[z] * zone_mid[z]);
+    };
+    e = std::min({end_spacing(0), end_spacing(1), end_spacing(2), end_spacing(3)});
+    const int n_lmid = n_mid;
+    d.end_spacing = e;
+    d.body = {Piece{0.0, s_lt, ends[0], end_spacing(0), s_l, false},  Piece{s_lt, s_lf, n_lmid, 0, 0, true},
+              Piece{s_lf, s_le, ends[1], s_l, end_spacing(1), false}, Piece{s_le, s_uf, ends[2], end_spacing(2), s_u, false},
+              Piece{s_uf, s_ut, n_mid, 0, 0, true},                    Piece{s_ut, L, ends[3], s_u, end_spacing(3), false}};
+    // The ring's lower corners: the front segment takes the leading-edge end of the lower
+    // surface's zone too, so that its corner sits below the nose; the rear segment below the
+    // cut takes few points (its lines run to the outflow).
+    d.front_lower = std::max(2, static_cast<int>(std::lround(kFrontLowerShare * ends[1])));
+    d.rear_lower = std::max(2, static_cast<int>(std::lround(kRearLowerShare * ends[0])));
+    d.ring[kRearBelow] = d.rear_lower;
+    d.ring[kLower] = ends[0] - d.rear_lower + n_lmid + ends[1] - d.front_lower;
+    d.ring[kFront] = d.front_lower + ends[2];
+    d.ring[kUpper] = n_mid;
+    d.ring[kRearAbove] = ends[3];
   }
-  auto end_spacing = [&](int z) {
-    return zone_length[z] * zone_length[z] / (static_cast<double>(ends[z]) * ends[z] * zone_mid[z]);
-  };
-  const double e = std::min({end_spacing(0), end_spacing(1), end_spacing(2), end_spacing(3)});
-  const int n_lmid = n_mid;
-  d.end_spacing = e;
-  d.body = {Piece{0.0, s_lt, ends[0], end_spacing(0), s_l, false},  Piece{s_lt, s_lf, n_lmid, 0, 0, true},
-            Piece{s_lf, s_le, ends[1], s_l, end_spacing(1), false}, Piece{s_le, s_uf, ends[2], end_spacing(2), s_u, false},
-            Piece{s_uf, s_ut, n_mid, 0, 0, true},                    Piece{s_ut, L, ends[3], s_u, end_spacing(3), false}};
-  // The ring's lower corners: the front segment takes the leading-edge end of the lower
-  // surface's zone too, so that its corner sits below the nose; the rear segment below the
-  // cut takes few points (its lines run to the outflow).
-  d.front_lower = std::max(2, static_cast<int>(std::lround(kFrontLowerShare * ends[1])));
-  d.rear_lower = std::max(2, static_cast<int>(std::lround(kRearLowerShare * ends[0])));
-  d.ring[kRearBelow] = d.rear_lower;
-  d.ring[kLower] = ends[0] - d.rear_lower + n_lmid + ends[1] - d.front_lower;
-  d.ring[kFront] = d.front_lower + ends[2];
-  d.ring[kUpper] = n_mid;
-  d.ring[kRearAbove] = ends[3];
 
   // ---- near-body layers (level 0)
   d.first_layer = std::min(2.0 * e, T / 8.0);

@@ -24,6 +24,16 @@
 /// (their lines run to the outflow); the lower segment takes the rest of the lower surface
 /// (its lines run to the bottom).
 ///
+/// The circle has no edges to resolve: its body points are uniform in angle (spacing
+/// L / body_points) all round. The upper segment, centred at the top, takes the most surface
+/// stations for which the top block widens from the segment's arc at the layers' top (radius
+/// a + layer thickness) to the surface by at most its height (about 27 degrees a side): at least
+/// 2, at most a quarter of the body points. The lower segment, centred at the bottom, takes the
+/// most intervals for which the bottom block widens likewise to its share of the bottom's
+/// uniform stations, also at most a quarter. The front segment takes the arc between them round
+/// x = -a, the rear segments the arc round x = a, split there by the cut (the row through the
+/// point at arc length 0). Its end spacing (for the layers below) is that uniform spacing.
+///
 /// Near the body. The ring is marched near-body layers (layers.hpp; 0.2 chord thick, at least
 /// 1.5 surface spacings, at most a quarter of the gaps to the surface and the bottom; first
 /// height twice the end spacing, growth 1.35 at level 0), held, then 4 free rows (at level 0)

@@ -581,9 +581,8 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
       barycentric_fill(next, known, nxy);
     }
     EllipticGenerator gen(next);
-    // A level whose iteration contracts slowly (0.955 per iteration on the deep foil's level
-    // 1 at 384 body points) may take hundreds of iterations; one that does not contract
-    // tenfold over kStallWindow iterations is stopped there, naming the stall.
+    // A level may contract slowly and take hundreds of iterations; one that does not
+    // contract tenfold over kStallWindow iterations is stopped there, naming the stall.
     std::vector<double> changes;
     GenerationOptions level_options = go;
     level_options.progress = [&changes, level](const IterationRecord& r) {

@@ -550,6 +550,7 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
   GenerationOptions go;
   go.tolerance = 1e-9 * (x1 - x0);
   go.max_iterations = kMaxIterations;
+  go.anderson_across_factorisations = true;
   Linking aux;
   Coordinates axy;
   for (int level = 0; level <= prm.level; ++level) {

@@ -421,11 +421,9 @@ bool chord_stalled(const std::vector<IterationRecord>& history, double ratio) {
 
 // Anderson acceleration (type II, least squares over the last `depth` differences) of a
 // fixed-point map x -> x + f(x), here the chord/Picard step on the stacked (x, y) of the
-// free points. A chord step and the steps after it with the same factorisation are one map;
-// a new factorisation after a chord step changes the map, and reset() restarts the history.
-// Consecutive factorisations (where the chord stalls every step is refactorised) are steps of
-// the Picard map itself, and the history runs across them: restarted at each, those steps
-// would go unaccelerated.
+// free points. A new factorisation changes the map but not its fixed point (the solution of
+// the generation equations): reset() restarts the history there, unless the options keep it
+// (GenerationOptions::anderson_across_factorisations).
 class AndersonMixing {
  public:
   explicit AndersonMixing(int depth) : depth_(depth) {}
@@ -510,7 +508,7 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
         fv[u] = dx[u];
         fv[n + u] = dy[u];
       }
-      if (rec.refactorised && it > 1 && !res.history.back().refactorised) anderson.reset();
+      if (rec.refactorised && !o.anderson_across_factorisations) anderson.reset();
       const Eigen::VectorXd step = anderson.step(xv, fv);
       for (int u = 0; u < n; ++u) {
         xy.x[free_[u]] += step[u];

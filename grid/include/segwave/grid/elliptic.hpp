@@ -85,6 +85,13 @@ struct GenerationOptions {
   double multigrid_renewal = 0.05;
   /// PicardLu: depth of the Anderson acceleration of the fixed-point iteration (0: off).
   int anderson_depth = 4;
+  /// PicardLu: the Anderson history runs across new factorisations (else it restarts at
+  /// each). Where the chord stalls every step is refactorised, and a restarted history
+  /// leaves those Picard steps unaccelerated: the body-grid builder's rings with many body
+  /// points contract by 0.95 per iteration that way, and converge in tens of iterations with
+  /// the history kept. Off by default: on the benchmark channel (bench_grid) it takes 6
+  /// factorisations instead of 3, on the Mesh1Mesh2 example 24 iterations instead of 23.
+  bool anderson_across_factorisations = false;
   std::ostream* log = nullptr;  ///< convergence record, one line per logged iteration
   int log_every = 1;            ///< log iterations 1..10 and every log_every-th after
   /// Called after every iteration with its record (progress displays, callbacks of the

@@ -170,6 +170,20 @@ TEST(BodyGridEnvelope, CircleOverBodyPointsAndSurfaceSpacingsGenerates) {
         worst = std::max(worst, std::abs(dist(body[m], body[(m + 1) % body.size()]) / chord - 1));
       EXPECT_LT(worst, 1e-9);
     }
+  // A circle coarser than the surface (24 body points on a = 0.12 m at 0.02 m: a body spacing
+  // of 1.57 surface spacings) folds; the error names the fold and the ratio, and what to give.
+  BodyGridParameters p;
+  p.section.kind = grid::SectionShape::Kind::Circle;
+  p.chord = 0.24, p.depth = 0.4, p.incidence_deg = 0, p.upstream = 2.5, p.downstream = 4.0, p.bottom = 1.2;
+  p.surface_spacing = 0.02, p.body_points = 24;
+  std::string message = "no error";
+  try {
+    grid::build_body_grid(p);
+  } catch (const NumericalError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("body grid folds"), std::string::npos) << message;
+  EXPECT_NE(message.find("times the surface spacing 0.02: give at least 38 body points"), std::string::npos) << message;
 }
 
 // Levels 0, 1 and 2: body points, surface stations and the layer rows double; the level-0

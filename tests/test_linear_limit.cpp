@@ -82,8 +82,8 @@ TEST(LinearLimit, ShrinkingCylinderTendsToTheLinearReference) {
   const double l2 = (wavelength[0] - wavelength[1]) / (a0 - a1), l0 = wavelength[1] - l2 * a1;
   std::printf("extrapolated to a = 0: run / linear %.4f, r2 %.1f 1/m^2; wavelength %.4f m (%+.2f %%)\n", r0, r2, l0,
               100 * (l0 / lambda0 - 1));
-  // This grid (README): ratios 1.105 and 0.992, r0 = 0.883, r2 = 89 1/m^2; wavelength at
-  // a = 0 -3.3 % (16 stations per wavelength: k about 4 % high).
+  // This grid (the builder's circle, uniform in angle): ratios 1.127 and 1.020, r0 = 0.918,
+  // r2 = 84 1/m^2; wavelength at a = 0 -3.1 % (16 stations per wavelength: k about 4 % high).
   EXPECT_GT(r2, 0.0);
   EXPECT_NEAR(r0, 1.0, 0.15);
   EXPECT_NEAR(l0 / lambda0, 1.0, 0.05);

@@ -647,6 +647,13 @@ BodyGrid build_body_grid(const BodyGridParameters& prm) {
     std::istringstream(w.substr(w.find(' ') + 1)) >> s;
     m << "body grid folds: " << q.grid.overall.n_folded << " cells, the worst at " << w << " ("
       << body_grid_segment_role(s - 1) << ")";
+    // A circle whose body spacing exceeds the surface spacing has a ring coarser than the
+    // blocks around it (every grid of docs/grid.md's circle table has at most 1.2 times).
+    if (circle && mean_spacing > dx)
+      m << "; the circle's body spacing " << fmt(mean_spacing) << " is " << fmt(mean_spacing / dx)
+        << " times the surface spacing " << fmt(dx) << ": give at least "
+        << static_cast<int>(std::ceil(L / dx)) << " body points (a body spacing at most the surface spacing)"
+        << " or a coarser surface_spacing";
     throw NumericalError(m.str());
   }
   const std::array<int, kRing> ring_segments{kFront, kUpper, kRearAbove, kRearBelow, kLower};

@@ -44,7 +44,7 @@ PERIOD = 2 * math.pi * U / G  # lambda / U
 
 
 def linear_profile(out, hc, alpha):
-    """`segwave linear` for NACA 0004 at (h/c, alpha): (lift part per degree (m/deg), x, eta)."""
+    """`segwave linear` for NACA 0004 at (h/c, alpha): (lift part per degree (m/deg), circulation, x, eta)."""
     d = os.path.join(out, f"linear_h{hc}_a{alpha}")
     if not os.path.exists(os.path.join(d, "summary.json")):
         os.makedirs(d, exist_ok=True)
@@ -57,7 +57,7 @@ def linear_profile(out, hc, alpha):
     s = json.load(open(os.path.join(d, "summary.json")))["results"]
     p = np.loadtxt(os.path.join(d, "eta.csv"), delimiter=",", skiprows=1)
     per_degree = s["lift_part_amplitude_per_degree"] if alpha else None
-    return per_degree, p[:, 0], p[:, 1]
+    return per_degree, s["circulation"]["value"], p[:, 0], p[:, 1]
 
 
 def fit_train(x, e, w):
@@ -87,7 +87,8 @@ def fit_train(x, e, w):
 
 
 def one_run(out, hc, level, alpha, args):
-    """Runs (if not done) and returns {time: (x, eta)} for the outputs of the last two periods and the summary."""
+    """Runs (if not done); returns {time: (x, eta)} for the outputs of the last two periods, the summary
+    and the mean circulation over those periods."""
     tag = "".join(f"_{s.replace('=', '').replace('.', '')}" for s in args.set)
     d = os.path.join(out, f"h{hc}_k{level}_a{alpha}{tag}")
     if not os.path.exists(os.path.join(d, "run", "summary.json")):
@@ -108,7 +109,9 @@ def one_run(out, hc, level, alpha, args):
     if args.at_time:  # a longer run read as the run to that time (the stepping is causal)
         times = times[times <= args.at_time + 1e-9]
     last = times[times >= times[-1] - 2 * PERIOD - 1e-9]
-    return {round(t, 9): (fs[fs[:, 0] == t, 1], fs[fs[:, 0] == t, 2]) for t in last}, s
+    fo = np.genfromtxt(os.path.join(d, "run", "forces.csv"), delimiter=",", names=True)
+    m = (fo["time"] >= last[0]) & (fo["time"] <= last[-1])
+    return {round(t, 9): (fs[fs[:, 0] == t, 1], fs[fs[:, 0] == t, 2]) for t in last}, s, float(fo["circulation"][m].mean())
 
 
 def line_fit(a, v):
@@ -138,15 +141,16 @@ def main():
                "linear_wavelength": lam0, "depths": {}}
     print(f"NACA 0004, c = {CHORD} m, U = {U} m/s, 2 pi U^2 / g = {lam0:.5f} m, window {w[0]} .. {w[1]} m")
     for hc in [float(v) for v in args.depths.split(",")]:
-        _, x0, e0 = linear_profile(args.out, hc, 0.0)
+        _, c0, x0, e0 = linear_profile(args.out, hc, 0.0)
         lin = {}
         for a in alphas:
-            pd, x, e = linear_profile(args.out, hc, a)
+            pd, c, x, e = linear_profile(args.out, hc, a)
             A, lw, lz = fit_train(x, e - e0, w)
             lin[a] = dict(per_degree=pd["value"], error_bar=pd["error_bar"], order=pd.get("observed_order"),
-                          window_per_degree=A / a, window_wavelength_fit=lw, window_zero_crossing=lz)
-        l0, l1, _ = line_fit(alphas, [lin[a]["per_degree"] for a in alphas])
-        lw0, _, _ = line_fit(alphas, [lin[a]["window_per_degree"] for a in alphas])
+                          window_per_degree=A / a, window_wavelength_fit=lw, window_zero_crossing=lz,
+                          circulation_per_degree=(c - c0) / a)
+        l0, l1, _ = line_fit(alphas, [lin[a]["per_degree"] for a in alphas]) if len(alphas) > 1 else (math.nan,) * 3
+        lw0, _, _ = line_fit(alphas, [lin[a]["window_per_degree"] for a in alphas]) if len(alphas) > 1 else (math.nan,) * 3
         res_h = results["depths"][str(hc)] = {"linear": {str(a): v for a, v in lin.items()},
                                               "linear_at_zero": l0, "linear_window_at_zero": lw0, "levels": {}}
         print(f"\nh/c = {hc} (k0 h = {K0 * hc * CHORD:.3f}); linear lift part per degree (mm/deg): "
@@ -157,39 +161,46 @@ def main():
         if args.linear_only:
             continue
         for level in [int(v) for v in args.levels.split(",")]:
-            base, s0 = one_run(args.out, hc, level, 0.0, args)
+            base, s0, g0 = one_run(args.out, hc, level, 0.0, args)
             rows = []
             for a in alphas:
-                outs, s = one_run(args.out, hc, level, a, args)
+                outs, s, ga = one_run(args.out, hc, level, a, args)
                 hist = []
                 for t, (x, e) in outs.items():
                     if t in base:
                         assert np.allclose(x, base[t][0]), "the stations differ between incidences"
-                        hist.append(fit_train(x, e - base[t][1], w)[0])
+                        hist.append(fit_train(x, e - base[t][1], w))
                 t_end = max(outs)
                 x, e = outs[t_end]
                 A, lw, lz = fit_train(x, e - base[t_end][1], w)
-                hist = np.array(hist)
+                hist = np.array(hist)  # rows: amplitude, 2 pi / k, zero-crossing wavelength
                 rows.append(dict(alpha=a, per_degree=A / a, ratio=A / a / lin[a]["window_per_degree"],
-                                 wavelength_fit=lw, zero_crossing=lz, steady_range=float(np.ptp(hist) / hist.mean()),
+                                 mean_ratio=hist[:, 0].mean() / a / lin[a]["window_per_degree"],
+                                 mean_wavelength_fit=hist[:, 1].mean(), mean_zero_crossing=hist[:, 2].mean(),
+                                 wavelength_fit=lw, zero_crossing=lz, steady_range=float(np.ptp(hist[:, 0]) / hist[:, 0].mean()),
                                  steady_outputs=len(hist), time=t_end, steps=s["steps"],
-                                 stations=s["stations"], runtime_seconds=s["runtime_seconds"]))
+                                 stations=s["stations"], runtime_seconds=s["runtime_seconds"],
+                                 circulation_ratio=(ga - g0) / a / lin[a]["circulation_per_degree"]))
+            res_h["levels"][str(level)] = dict(runs=rows, stations=s0["stations"], time=max(base))
+            print(f"\nlevel {level} ({s0['stations']} stations), t = {max(base):.2f} s")
+            print("| alpha (deg) | lift part per degree, run (mm/deg) | linear, window fit (mm/deg) | run / linear | "
+                  "steady over the last 2 periods | run / linear, mean over them | wavelength: fit / zero-crossing, "
+                  "vs 2 pi U^2 / g (mean over them) | circulation part, run / linear | wall (s) |")
+            print("|---|---|---|---|---|---|---|---|---|")
+            for r in rows:
+                print(f"| {r['alpha']:g} | {1e3 * r['per_degree']:.5f} | {1e3 * lin[r['alpha']]['window_per_degree']:.5f} | "
+                      f"{r['ratio']:.4f} | {r['steady_range']:.2%} ({r['steady_outputs']}) | {r['mean_ratio']:.4f} | "
+                      f"{rel(r['wavelength_fit'])} / {rel(r['zero_crossing'])} ({rel(r['mean_wavelength_fit'])} / "
+                      f"{rel(r['mean_zero_crossing'])}) | {r['circulation_ratio']:.4f} | {r['runtime_seconds']:.0f} |")
+            if len(alphas) < 2:
+                continue
             q0, q1, qres = line_fit(alphas, [r["per_degree"] for r in rows])
             r0, r1, rres = line_fit(alphas, [r["ratio"] for r in rows])
             z0, _, _ = line_fit(alphas, [r["zero_crossing"] for r in rows])
             f0, _, _ = line_fit(alphas, [r["wavelength_fit"] for r in rows])
-            res_h["levels"][str(level)] = dict(runs=rows, per_degree_at_zero=q0, per_degree_slope=q1, residual=qres,
+            res_h["levels"][str(level)].update(per_degree_at_zero=q0, per_degree_slope=q1, residual=qres,
                                                ratio_at_zero=r0, ratio_slope=r1, ratio_residual=rres,
-                                               zero_crossing_at_zero=z0, wavelength_fit_at_zero=f0,
-                                               stations=s0["stations"], time=max(base))
-            print(f"\nlevel {level} ({s0['stations']} stations), t = {max(base):.2f} s")
-            print("| alpha (deg) | lift part per degree, run (mm/deg) | linear, window fit (mm/deg) | run / linear | "
-                  "steady over the last 2 periods | wavelength: fit / zero-crossing, vs 2 pi U^2 / g | wall (s) |")
-            print("|---|---|---|---|---|---|---|")
-            for r in rows:
-                print(f"| {r['alpha']:g} | {1e3 * r['per_degree']:.5f} | {1e3 * lin[r['alpha']]['window_per_degree']:.5f} | "
-                      f"{r['ratio']:.4f} | {r['steady_range']:.2%} ({r['steady_outputs']}) | {rel(r['wavelength_fit'])} / "
-                      f"{rel(r['zero_crossing'])} | {r['runtime_seconds']:.0f} |")
+                                               zero_crossing_at_zero=z0, wavelength_fit_at_zero=f0)
             print(f"extrapolated to alpha = 0 (v0 + v1 alpha): {1e3 * q0:.5f} mm/deg against linear {1e3 * lw0:.5f} "
                   f"(window; far field {1e3 * l0:.5f}): {q0 / lw0 - 1:+.2%}; slope {q1 / q0:+.4f} 1/deg, residual "
                   f"{qres / q0:.1e}; run / linear {r0:.4f} + {r1:.4f} alpha; wavelength at alpha = 0: fit "

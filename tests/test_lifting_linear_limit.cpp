@@ -4,11 +4,12 @@
 // body points, cut_down.toml), ramp 2 s, run to 10 s at 0 and 1 deg. The lift part
 // eta(1 deg) - eta(0) of the run (the same stations) and of `segwave linear` for the same
 // section, depth and incidences, each fitted by a sinusoid with offset and slope over the window
-// 0.5 < x < 1.9 m (on linear theory's profile that fit is within 0.2 % of the far-field train
-// at this depth). Tolerances the full study beats (README: 0.02 and 0.01 m spacing, 96 and 192
-// body points, to 16 s); the coarse grid's own error is the discrete dispersion of 10 stations
+// 0.5 < x < 1.9 m (on linear theory's profile that fit is within 0.3 % of the far-field train
+// at this depth). Tolerances the full study at this depth beats (README: level 0, 0.02 m and 96
+// body points, to 12 s); the coarse grid's own error is the discrete dispersion of 10 stations
 // per wavelength (k about 12 % high), and the lift part at 1 deg carries its nonlinear
-// correction (README: it grows with the incidence).
+// correction (README: it grows with the incidence). The circulation part
+// Gamma(1 deg) - Gamma(0) at the end against linear theory's is the sharper check.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,7 +63,22 @@ segwave::postprocess::SinusoidFit lift_part_fit(const Profile& a, const Profile&
   return segwave::postprocess::fit_sinusoid(x, d, 0.7 * k0, 1.3 * k0);
 }
 
-Profile linear_profile(const fs::path& dir, double alpha) {
+// The circulation of the last row of forces.csv (time,step,U,circulation,...).
+double last_circulation(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  std::getline(in, line);  // header
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::istringstream ls(last);
+  double v[4] = {};
+  char comma = 0;
+  ls >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3];
+  return v[3];
+}
+
+// `segwave linear` at alpha: its profile; its circulation in *circulation.
+Profile linear_profile(const fs::path& dir, double alpha, double* circulation) {
   fs::create_directories(dir);
   const fs::path file = dir / "linear.toml";
   std::ofstream(file) << "[body]\nsection = \"naca\"\ndigits = \"0004\"\nchord = " << chord << "\nalpha_deg = " << alpha
@@ -70,6 +86,7 @@ Profile linear_profile(const fs::path& dir, double alpha) {
                       << "\n\n[panels]\ncount = 256\n\n[elevation]\nx_from = 0.0\nx_to = 2.5\npoints = 501\n";
   std::ostringstream out, err;
   EXPECT_EQ(segwave::app::run_segwave({"linear", file.string(), "--out", dir.string()}, out, err), 0) << err.str();
+  *circulation = case_harness::read_summary(dir)["results"]["circulation"]["value"].get<double>();
   return read_profile(dir / "eta.csv", false);
 }
 
@@ -78,6 +95,7 @@ Profile linear_profile(const fs::path& dir, double alpha) {
 TEST(LiftingLinearLimit, LiftPartPerDegreeAgainstTheLinearReference) {
   const fs::path dir = case_harness::test_output_dir("lifting_linear_limit");
   Profile run[2];
+  double gamma_run[2] = {}, gamma_linear[2] = {};
   for (int i = 0; i < 2; ++i) {
     const std::string tag = i == 0 ? "a0" : "a1";
     std::ostringstream out, err;
@@ -88,18 +106,26 @@ TEST(LiftingLinearLimit, LiftPartPerDegreeAgainstTheLinearReference) {
         << err.str();
     ASSERT_EQ(case_harness::read_summary(dir / tag)["status"], "completed");
     run[i] = read_profile(dir / tag / "free_surface.csv", true);
+    gamma_run[i] = last_circulation(dir / tag / "forces.csv");
     ASSERT_EQ(run[i].x, run[0].x);  // the same stations at both incidences
   }
   const auto fit_run = lift_part_fit(run[1], run[0]);
-  const auto fit_linear = lift_part_fit(linear_profile(dir / "linear_a1", 1.0), linear_profile(dir / "linear_a0", 0.0));
+  const auto fit_linear = lift_part_fit(linear_profile(dir / "linear_a1", 1.0, &gamma_linear[1]),
+                                        linear_profile(dir / "linear_a0", 0.0, &gamma_linear[0]));
   const double ratio = fit_run.amplitude / fit_linear.amplitude;
+  const double circulation_ratio = (gamma_run[1] - gamma_run[0]) / (gamma_linear[1] - gamma_linear[0]);
   const double lambda0 = 2 * std::numbers::pi * U * U / g;
   const double wavelength = 2 * std::numbers::pi / fit_run.wavenumber;
-  std::printf("lift part at 1 deg: run %.5f mm, linear %.5f mm, ratio %.4f; wavelength %.4f m (%+.2f %%)\n",
-              1e3 * fit_run.amplitude, 1e3 * fit_linear.amplitude, ratio, wavelength, 100 * (wavelength / lambda0 - 1));
-  // This grid (README): ratio 1.18, wavelength -10.1 % (the dispersion of 10 stations per
-  // wavelength, k = k0 (1 + (k0 dx)^2 / 3)).
-  EXPECT_NEAR(ratio, 1.0, 0.3);
+  std::printf("lift part at 1 deg: run %.5f mm, linear %.5f mm, ratio %.4f; wavelength %.4f m (%+.2f %%); "
+              "circulation part, run / linear %.4f\n",
+              1e3 * fit_run.amplitude, 1e3 * fit_linear.amplitude, ratio, wavelength, 100 * (wavelength / lambda0 - 1),
+              circulation_ratio);
+  // This grid (README): circulation part 0.974 (the full study 0.975 to 0.988); the train's
+  // lift part 1.171 of linear theory (the full study at this depth, level 0: 1.331, its
+  // excess growing with the incidence), wavelength -10.3 % (the dispersion of 10 stations per
+  // wavelength, k = k0 (1 + (k0 dx)^2 / 3); level 0: -2.1 %).
+  EXPECT_NEAR(circulation_ratio, 1.0, 0.04);
+  EXPECT_NEAR(ratio, 1.0, 0.4);
   EXPECT_NEAR(wavelength / lambda0, 1.0, 0.13);
   EXPECT_LT(wavelength, lambda0);  // the stations' dispersion shortens the wave
   RecordProperty("lift_part_ratio", std::to_string(ratio));

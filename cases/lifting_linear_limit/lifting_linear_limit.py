@@ -17,7 +17,7 @@ squares), the same for the linear reference.
 
 Usage:
   /usr/bin/python3 cases/lifting_linear_limit/lifting_linear_limit.py [--out out/lifting_linear_limit]
-      [--depths 2.0] [--alphas 0.5,1,2] [--levels 0] [--end-time 16] [--window 0.6,2.2] [--set KEY=VALUE ...]
+      [--depths 2.0] [--alphas 0.5,1,2] [--digits 0004] [--levels 0] [--end-time 16] [--window 0.6,2.2] [--set KEY=VALUE ...]
       [--at-time T] [--linear-only]
 (h/c in --depths, chord 0.203 m; --set is passed to every run, and names the run directories.)
 Writes OUT/results.json and prints the tables of the README. A finished run (its summary.json
@@ -43,13 +43,13 @@ K0 = G / U**2
 PERIOD = 2 * math.pi * U / G  # lambda / U
 
 
-def linear_profile(out, hc, alpha):
-    """`segwave linear` for NACA 0004 at (h/c, alpha): (lift part per degree (m/deg), circulation, x, eta)."""
-    d = os.path.join(out, f"linear_h{hc}_a{alpha}")
+def linear_profile(out, hc, alpha, digits):
+    """`segwave linear` for the NACA section at (h/c, alpha): (lift part per degree (m/deg), circulation, x, eta)."""
+    d = os.path.join(out, f"linear_h{hc}_a{alpha}" + ("" if digits == "0004" else f"_naca{digits}"))
     if not os.path.exists(os.path.join(d, "summary.json")):
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, "case.toml"), "w") as f:
-            f.write(f'[body]\nsection = "naca"\ndigits = "0004"\nchord = {CHORD}\nalpha_deg = {alpha}\n'
+            f.write(f'[body]\nsection = "naca"\ndigits = "{digits}"\nchord = {CHORD}\nalpha_deg = {alpha}\n'
                     f"depth = {hc * CHORD}\n\n[stream]\nspeed = {U}\ngravity = {G}\n\n[panels]\ncount = 512\n\n"
                     "[elevation]\nx_from = -1.0\nx_to = 3.0\npoints = 1601\n")
         run([os.path.join(BIN, "segwave"), "linear", os.path.join(d, "case.toml"), "--out", d],
@@ -90,13 +90,14 @@ def one_run(out, hc, level, alpha, args):
     """Runs (if not done); returns {time: (x, eta)} for the outputs of the last two periods, the summary
     and the mean circulation over those periods."""
     tag = "".join(f"_{s.replace('=', '').replace('.', '')}" for s in args.set)
+    tag += "" if args.digits == "0004" else f"_naca{args.digits}"
     d = os.path.join(out, f"h{hc}_k{level}_a{alpha}{tag}")
     if not os.path.exists(os.path.join(d, "run", "summary.json")):
         os.makedirs(d, exist_ok=True)
         every = 11 * 2**level  # about 4 outputs per period (the time step halves with the level)
         cmd = [os.path.join(BIN, "segwave"), "run", os.path.join(HERE, "foil.toml"), "--out", os.path.join(d, "run"),
                "--set", f"body_grid.incidence={alpha}", "--set", f"body_grid.depth={hc * CHORD}",
-               "--set", f"body_grid.level={level}", "--set", f"free_surface.end_time={args.end_time}",
+               "--set", f"body_grid.level={level}", "--set", f'body_grid.digits="{args.digits}"', "--set", f"free_surface.end_time={args.end_time}",
                "--set", f"free_surface.output_every={every}"]
         for s in args.set:
             cmd += ["--set", s]
@@ -125,6 +126,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "lifting_linear_limit"))
     ap.add_argument("--depths", default="2.0")
     ap.add_argument("--alphas", default="0.5,1,2")
+    ap.add_argument("--digits", default="0004", help="the NACA 4-digit section (the thickness)")
     ap.add_argument("--levels", default="0")
     ap.add_argument("--end-time", type=float, default=16.0)
     ap.add_argument("--window", default="0.6,2.2")
@@ -139,12 +141,12 @@ def main():
     rel = lambda v: f"{v / lam0 - 1:+.2%}"  # noqa: E731
     results = {"speed": U, "chord": CHORD, "window": w, "end_time": args.end_time, "set": args.set,
                "linear_wavelength": lam0, "depths": {}}
-    print(f"NACA 0004, c = {CHORD} m, U = {U} m/s, 2 pi U^2 / g = {lam0:.5f} m, window {w[0]} .. {w[1]} m")
+    print(f"NACA {args.digits}, c = {CHORD} m, U = {U} m/s, 2 pi U^2 / g = {lam0:.5f} m, window {w[0]} .. {w[1]} m")
     for hc in [float(v) for v in args.depths.split(",")]:
-        _, c0, x0, e0 = linear_profile(args.out, hc, 0.0)
+        _, c0, x0, e0 = linear_profile(args.out, hc, 0.0, args.digits)
         lin = {}
         for a in alphas:
-            pd, c, x, e = linear_profile(args.out, hc, a)
+            pd, c, x, e = linear_profile(args.out, hc, a, args.digits)
             A, lw, lz = fit_train(x, e - e0, w)
             lin[a] = dict(per_degree=pd["value"], error_bar=pd["error_bar"], order=pd.get("observed_order"),
                           window_per_degree=A / a, window_wavelength_fit=lw, window_zero_crossing=lz,

@@ -144,6 +144,7 @@ def main():
     print(f"NACA {args.digits}, c = {CHORD} m, U = {U} m/s, 2 pi U^2 / g = {lam0:.5f} m, window {w[0]} .. {w[1]} m")
     for hc in [float(v) for v in args.depths.split(",")]:
         _, c0, x0, e0 = linear_profile(args.out, hc, 0.0, args.digits)
+        T_lin = fit_train(x0, e0, w)[0]  # the thickness-only train at 0 deg
         lin = {}
         for a in alphas:
             pd, c, x, e = linear_profile(args.out, hc, a, args.digits)
@@ -164,6 +165,9 @@ def main():
             continue
         for level in [int(v) for v in args.levels.split(",")]:
             base, s0, g0 = one_run(args.out, hc, level, 0.0, args)
+            T = np.array([fit_train(x, e, w)[0] for x, e in base.values()])
+            print(f"\nlevel {level}: the thickness-only train at 0 deg, run {1e3 * T[-1]:.5f} mm against linear "
+                  f"{1e3 * T_lin:.5f} mm: {T[-1] / T_lin:.4f} (range over the last two periods {np.ptp(T) / T.mean():.2%})")
             rows = []
             for a in alphas:
                 outs, s, ga = one_run(args.out, hc, level, a, args)
@@ -183,7 +187,8 @@ def main():
                                  steady_outputs=len(hist), time=t_end, steps=s["steps"],
                                  stations=s["stations"], runtime_seconds=s["runtime_seconds"],
                                  circulation_ratio=(ga - g0) / a / lin[a]["circulation_per_degree"]))
-            res_h["levels"][str(level)] = dict(runs=rows, stations=s0["stations"], time=max(base))
+            res_h["levels"][str(level)] = dict(runs=rows, stations=s0["stations"], time=max(base),
+                                               thickness_train=float(T[-1]), thickness_train_linear=T_lin)
             print(f"\nlevel {level} ({s0['stations']} stations), t = {max(base):.2f} s")
             print("| alpha (deg) | lift part per degree, run (mm/deg) | linear, window fit (mm/deg) | run / linear | "
                   "steady over the last 2 periods | run / linear, mean over them | wavelength: fit / zero-crossing, "

@@ -18,7 +18,7 @@ squares), the same for the linear reference.
 Usage:
   /usr/bin/python3 cases/lifting_linear_limit/lifting_linear_limit.py [--out out/lifting_linear_limit]
       [--depths 2.0] [--alphas 0.5,1,2] [--digits 0004] [--levels 0] [--end-time 16] [--window 0.6,2.2] [--set KEY=VALUE ...]
-      [--at-time T] [--linear-only]
+      [--at-time T] [--case FILE] [--linear-only]
 (h/c in --depths, chord 0.203 m; --set is passed to every run, and names the run directories.)
 Writes OUT/results.json and prints the tables of the README. A finished run (its summary.json
 present) is not run again, so levels can be run as separate processes and the table assembled
@@ -41,6 +41,7 @@ from linear_limit import run, zero_crossing_wavelength  # noqa: E402
 CHORD, U, G = 0.203, 0.8, 9.81
 K0 = G / U**2
 PERIOD = 2 * math.pi * U / G  # lambda / U
+CASE = os.path.join(HERE, "foil.toml")
 
 
 def linear_profile(out, hc, alpha, digits):
@@ -91,11 +92,12 @@ def one_run(out, hc, level, alpha, args):
     and the mean circulation over those periods."""
     tag = "".join(f"_{s.replace('=', '').replace('.', '')}" for s in args.set)
     tag += "" if args.digits == "0004" else f"_naca{args.digits}"
+    tag += "" if args.case == CASE else "_" + os.path.splitext(os.path.basename(args.case))[0]
     d = os.path.join(out, f"h{hc}_k{level}_a{alpha}{tag}")
     if not os.path.exists(os.path.join(d, "run", "summary.json")):
         os.makedirs(d, exist_ok=True)
         every = 11 * 2**level  # about 4 outputs per period (the time step halves with the level)
-        cmd = [os.path.join(BIN, "segwave"), "run", os.path.join(HERE, "foil.toml"), "--out", os.path.join(d, "run"),
+        cmd = [os.path.join(BIN, "segwave"), "run", args.case, "--out", os.path.join(d, "run"),
                "--set", f"body_grid.incidence={alpha}", "--set", f"body_grid.depth={hc * CHORD}",
                "--set", f"body_grid.level={level}", "--set", f'body_grid.digits="{args.digits}"', "--set", f"free_surface.end_time={args.end_time}",
                "--set", f"free_surface.output_every={every}"]
@@ -127,6 +129,7 @@ def main():
     ap.add_argument("--depths", default="2.0")
     ap.add_argument("--alphas", default="0.5,1,2")
     ap.add_argument("--digits", default="0004", help="the NACA 4-digit section (the thickness)")
+    ap.add_argument("--case", default=CASE, help="the case file (another domain; names the run directories)")
     ap.add_argument("--levels", default="0")
     ap.add_argument("--end-time", type=float, default=16.0)
     ap.add_argument("--window", default="0.6,2.2")

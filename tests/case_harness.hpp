@@ -101,4 +101,24 @@ inline nlohmann::json read_summary(const fs::path& dir) {
   return nlohmann::json::parse(in);
 }
 
+/// A row of a free-surface run's forces.csv (time,step,U,circulation,lift,drag,
+/// lift_coefficient,drag_coefficient).
+struct ForceRow {
+  double time, circulation, cl, cd;
+};
+/// The rows of forces.csv; rows without its 8 columns are skipped.
+inline std::vector<ForceRow> read_forces(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<ForceRow> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    if (v.size() == 8) rows.push_back({v[0], v[3], v[6], v[7]});
+  }
+  return rows;
+}
+
 }  // namespace case_harness

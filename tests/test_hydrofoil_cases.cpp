@@ -46,22 +46,8 @@ int run(const std::vector<std::string>& args, std::string* err_text = nullptr) {
   return status;
 }
 
-struct ForceRow {
-  double time, circulation, cl, cd;
-};
-std::vector<ForceRow> read_forces(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<ForceRow> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
-    if (v.size() == 8) rows.push_back({v[0], v[3], v[6], v[7]});
-  }
-  return rows;
-}
+using case_harness::ForceRow;
+using case_harness::read_forces;
 
 }  // namespace
 

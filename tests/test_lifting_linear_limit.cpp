@@ -63,20 +63,6 @@ segwave::postprocess::SinusoidFit lift_part_fit(const Profile& a, const Profile&
   return segwave::postprocess::fit_sinusoid(x, d, 0.7 * k0, 1.3 * k0);
 }
 
-// The circulation of the last row of forces.csv (time,step,U,circulation,...).
-double last_circulation(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  std::getline(in, line);  // header
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  std::istringstream ls(last);
-  double v[4] = {};
-  char comma = 0;
-  ls >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3];
-  return v[3];
-}
-
 // `segwave linear` at alpha: its profile; its circulation in *circulation.
 Profile linear_profile(const fs::path& dir, double alpha, double* circulation) {
   fs::create_directories(dir);
@@ -106,7 +92,9 @@ TEST(LiftingLinearLimit, LiftPartPerDegreeAgainstTheLinearReference) {
         << err.str();
     ASSERT_EQ(case_harness::read_summary(dir / tag)["status"], "completed");
     run[i] = read_profile(dir / tag / "free_surface.csv", true);
-    gamma_run[i] = last_circulation(dir / tag / "forces.csv");
+    const auto forces = case_harness::read_forces(dir / tag / "forces.csv");
+    ASSERT_FALSE(forces.empty());
+    gamma_run[i] = forces.back().circulation;
     ASSERT_EQ(run[i].x, run[0].x);  // the same stations at both incidences
   }
   const auto fit_run = lift_part_fit(run[1], run[0]);

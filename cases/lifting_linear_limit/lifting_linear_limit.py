@@ -36,7 +36,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BIN = os.path.join(ROOT, "build", "release", "cases")
 sys.path.insert(0, os.path.join(ROOT, "cases", "linear_limit"))
-from linear_limit import run, zero_crossing_wavelength  # noqa: E402
+from linear_limit import run, segwave_linear, zero_crossing_wavelength  # noqa: E402
 
 CHORD, U, G = 0.203, 0.8, 9.81
 K0 = G / U**2
@@ -47,16 +47,9 @@ CASE = os.path.join(HERE, "foil.toml")
 def linear_profile(out, hc, alpha, digits):
     """`segwave linear` for the NACA section at (h/c, alpha): (lift part per degree (m/deg), circulation, x, eta)."""
     d = os.path.join(out, f"linear_h{hc}_a{alpha}" + ("" if digits == "0004" else f"_naca{digits}"))
-    if not os.path.exists(os.path.join(d, "summary.json")):
-        os.makedirs(d, exist_ok=True)
-        with open(os.path.join(d, "case.toml"), "w") as f:
-            f.write(f'[body]\nsection = "naca"\ndigits = "{digits}"\nchord = {CHORD}\nalpha_deg = {alpha}\n'
-                    f"depth = {hc * CHORD}\n\n[stream]\nspeed = {U}\ngravity = {G}\n\n[panels]\ncount = 512\n\n"
-                    "[elevation]\nx_from = -1.0\nx_to = 3.0\npoints = 1601\n")
-        run([os.path.join(BIN, "segwave"), "linear", os.path.join(d, "case.toml"), "--out", d],
-            os.path.join(d, "log.txt"))
-    s = json.load(open(os.path.join(d, "summary.json")))["results"]
-    p = np.loadtxt(os.path.join(d, "eta.csv"), delimiter=",", skiprows=1)
+    s, p = segwave_linear(d, f'[body]\nsection = "naca"\ndigits = "{digits}"\nchord = {CHORD}\nalpha_deg = {alpha}\n'
+                          f"depth = {hc * CHORD}\n\n[stream]\nspeed = {U}\ngravity = {G}\n\n[panels]\ncount = 512\n\n"
+                          "[elevation]\nx_from = -1.0\nx_to = 3.0\npoints = 1601\n")
     per_degree = s["lift_part_amplitude_per_degree"] if alpha else None
     return per_degree, s["circulation"]["value"], p[:, 0], p[:, 1]
 

@@ -80,17 +80,23 @@ def zero_crossing_wavelength(x, e):
     return (same[-1] - same[0]) / (len(same) - 1) if len(same) >= 2 else float("nan")
 
 
-def linear_reference(out, a, depth, speed):
-    d = os.path.join(out, f"linear_a{a}")
+def segwave_linear(d, case_text):
+    """`segwave linear` on the case `case_text` into d, unless d holds its summary already:
+    (the summary's results, the eta.csv profile as columns x, eta)."""
     if not os.path.exists(os.path.join(d, "summary.json")):
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, "case.toml"), "w") as f:
-            f.write(f'[body]\nsection = "circle"\nradius = {a}\ndepth = {depth}\n\n'
-                    f"[stream]\nspeed = {speed}\ngravity = 9.81\n\n[panels]\ncount = 256\n")
+            f.write(case_text)
         run([os.path.join(BIN, "segwave"), "linear", os.path.join(d, "case.toml"), "--out", d], os.path.join(d, "log.txt"))
     s = json.load(open(os.path.join(d, "summary.json")))
-    prof = np.loadtxt(os.path.join(d, "eta.csv"), delimiter=",", skiprows=1)
-    return s["results"]["amplitude"], prof
+    return s["results"], np.loadtxt(os.path.join(d, "eta.csv"), delimiter=",", skiprows=1)
+
+
+def linear_reference(out, a, depth, speed):
+    results, prof = segwave_linear(os.path.join(out, f"linear_a{a}"),
+                                   f'[body]\nsection = "circle"\nradius = {a}\ndepth = {depth}\n\n'
+                                   f"[stream]\nspeed = {speed}\ngravity = 9.81\n\n[panels]\ncount = 256\n")
+    return results["amplitude"], prof
 
 
 def counterpart(d, toml, k0, w0=0.6, w1=2.2):

@@ -181,7 +181,7 @@ void KeptCholesky::remember(int nrhs, const double* b, const double* x, int dept
     if (static_cast<int>(h.size()) > depth) h.resize(static_cast<std::size_t>(depth));
     // The new solve's Gram entries with itself and the older ones (project()'s G).
     Solved& s = h.front();
-    s.self = 0.5 * (dot(s.x.data(), s.b.data(), n_) + dot(s.x.data(), s.b.data(), n_));
+    s.self = dot(s.x.data(), s.b.data(), n_);
     s.gram.resize(h.size() - 1);
     for (std::size_t m = 1; m < h.size(); ++m)
       s.gram[m - 1] = 0.5 * (dot(h[m].x.data(), s.b.data(), n_) + dot(s.x.data(), h[m].b.data(), n_));

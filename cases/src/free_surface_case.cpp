@@ -171,6 +171,19 @@ void read_reference(TomlTable& ref, const fs::path& file, FreeSurfaceCase& c) {
   }
 }
 
+void read_momentum_flux(TomlTable& t, FreeSurfaceCase& c) {
+  const bool ok = all_passed({t.require("upstream", c.flux_upstream, Bounds::closed(-1e6, 1e6)),
+                              t.require("sections", c.flux_sections, Bounds::closed(-1e6, 1e6))});
+  if (!ok) return;
+  if (c.flux_sections.empty()) t.problem("sections", "lists no sections (x of at least one downstream section, m)");
+  for (double x : c.flux_sections)
+    if (!(x > c.flux_upstream)) {
+      t.problem("sections", "a section at x = " + std::to_string(x) + " m is not downstream of upstream = " +
+                                std::to_string(c.flux_upstream) + " m");
+      break;
+    }
+}
+
 // The grid from a [body_grid] table: the sides' roles come with it; [grid] may still set
 // the regeneration's tolerance and max_iterations. The grid is built only when the table
 // reads without a problem.
@@ -267,6 +280,10 @@ FreeSurfaceCase read_free_surface_case(const CaseInput& case_input) {
   for (TomlTable b : root.tables("beach")) read_beach(b, c);
   if (auto body = root.table("body")) body->read("chord", c.chord, Bounds::left_open(0, 1e6));
   if (auto ref = root.table("reference")) read_reference(*ref, file, c);
+  if (auto mf = root.table("momentum_flux")) {
+    read_momentum_flux(*mf, c);
+    if (c.flow.body.sides.empty()) mf->problem("sections", "the momentum-flux drag needs a body (grid.body)");
+  }
   doc.finish();
   c.parameters.speed = coupling::speed_history(c.speed, c.ramp);
   return c;
@@ -302,6 +319,7 @@ class FreeSurfaceRun {
   int run() {
     setup();
     while (state_.step < n_steps_ && step()) {
+      if (!c_.flux_sections.empty() && state_.time >= 0.75 * c_.end_time - 1e-12) sample_momentum_flux();
       if (state_.step % c_.output_every == 0 || state_.step == n_steps_) output(state_);
       if (state_.step % c_.checkpoint_every == 0) {
         save_checkpoint();
@@ -314,7 +332,10 @@ class FreeSurfaceRun {
     // The checkpoint holds the records of the states before the current one: a run that
     // continues from it records the current state with its first step.
     if (checkpoint_step_ != state_.step) save_checkpoint();
-    if (failure_.empty()) record(state_, rk_.flow_at(state_));
+    if (failure_.empty()) {
+      record(state_, rk_.flow_at(state_));
+      if (!c_.flux_sections.empty()) final_flux_ = momentum_flux_drags(state_.time).drag;
+    }
     return finish();
   }
 
@@ -351,6 +372,7 @@ class FreeSurfaceRun {
       throw InputError(c_.file.string(), {m.str()});
     }
     n_steps_ = static_cast<long>(steps);
+    check_flux_sections();
     if (!resume_.empty()) restore();
     first_step_ = state_.step;
     out_ << "stations " << state_.x.size() << ", grid points " << solver_.grid().linking().n_points() << ", dt "
@@ -415,6 +437,15 @@ class FreeSurfaceRun {
     }
     for (double b : csv_bytes_)
       if (!(b >= 0 && b == std::floor(b) && b < 9e15)) impossible("a CSV size " + std::to_string(b));
+    if (cp.series.count("flux_time")) {
+      flux_time_ = series("flux_time");
+      flux_drag_ = series("flux_drag");
+      flux_mass_ = series("flux_mass");
+      const std::size_t m = c_.flux_sections.size();
+      if (series("flux_sections") != c_.flux_sections || flux_drag_.size() != flux_time_.size() * m ||
+          flux_mass_.size() != flux_drag_.size())
+        impossible("its momentum-flux records are of other sections than [momentum_flux] sections");
+    }
     solver_.restore_grid(cp.grid, resume_);
     pressure_.restore(cp.pressure);
     out_ << "resumed from " << resume_ << " at t = " << state_.time << " s, step " << state_.step << "\n";
@@ -479,6 +510,12 @@ class FreeSurfaceRun {
     for (const auto& e : pvd_) times.push_back(e.time);
     std::vector<double>& steps = cp.series["output_step"];
     for (long k : output_step_) steps.push_back(static_cast<double>(k));
+    if (!c_.flux_sections.empty()) {
+      cp.series["flux_sections"] = c_.flux_sections;
+      cp.series["flux_time"] = flux_time_;
+      cp.series["flux_drag"] = flux_drag_;
+      cp.series["flux_mass"] = flux_mass_;
+    }
     coupling::write_checkpoint(dir_ / "checkpoint.txt", cp);
     checkpoint_step_ = state_.step;
   }
@@ -551,6 +588,86 @@ class FreeSurfaceRun {
     pvd_.push_back({st.time, "fields/" + stem + ".vtm"});
     output_step_.push_back(st.step);
     write_grid_cgns();
+  }
+
+  // The momentum-flux drag at the sections, per unit span / rho, from the fields of the
+  // solver's last solve (the step's last stage, or the final state's own solve at the end),
+  // with each section's mass-flux difference from the upstream section relative to its flux.
+  struct FluxDrags {
+    std::vector<double> drag, mass;
+  };
+  FluxDrags momentum_flux_drags(double time) const {
+    const double U = c_.parameters.speed(time);
+    const grid::Coordinates& xy = solver_.grid().coordinates();
+    const flow::PointField v = flow::point_gradient(solver_.laplace(), xy, solver_.potential());
+    std::vector<double> x{c_.flux_upstream};
+    x.insert(x.end(), c_.flux_sections.begin(), c_.flux_sections.end());
+    const auto f = flow::section_fluxes(solver_.grid().linking(), xy, v, x, U, c_.parameters.gravity);
+    FluxDrags d;
+    for (std::size_t k = 1; k < f.size(); ++k) {
+      d.drag.push_back(flow::momentum_flux_drag(f[0], f[k], U));
+      d.mass.push_back((f[k].mass - f[0].mass) / f[0].mass);
+    }
+    return d;
+  }
+
+  void sample_momentum_flux() {
+    const FluxDrags d = momentum_flux_drags(state_.time);
+    flux_time_.push_back(state_.time);
+    flux_drag_.insert(flux_drag_.end(), d.drag.begin(), d.drag.end());
+    flux_mass_.insert(flux_mass_.end(), d.mass.begin(), d.mass.end());
+  }
+
+  // Every [momentum_flux] section crosses the grid from its bottom to its surface without a
+  // gap (before anything is written).
+  void check_flux_sections() const {
+    if (c_.flux_sections.empty()) return;
+    const grid::Linking& L = solver_.grid().linking();
+    const flow::PointField zero{std::vector<double>(static_cast<std::size_t>(L.n_points()), 0.0),
+                                std::vector<double>(static_cast<std::size_t>(L.n_points()), 0.0)};
+    std::vector<double> x{c_.flux_upstream};
+    x.insert(x.end(), c_.flux_sections.begin(), c_.flux_sections.end());
+    try {
+      flow::section_fluxes(L, solver_.grid().coordinates(), zero, x, 0.0, c_.parameters.gravity);
+    } catch (const Error& e) {
+      throw InputError(c_.file.string(), {c_.file.string() + ": [momentum_flux]: " + e.what()});
+    }
+  }
+
+  nlohmann::json momentum_flux_summary(double pressure_drag) const {
+    nlohmann::json m;
+    const std::size_t ns = c_.flux_sections.size();
+    m["upstream"] = c_.flux_upstream;
+    m["sections"] = c_.flux_sections;
+    m["measure"] = "drag = flow_force(upstream) - flow_force(x) - U (mass(upstream) - mass(x)), flow_force = "
+                   "int (p / rho + u^2) dy, p / rho = U^2 / 2 - |v|^2 / 2 - g y, on vertical sections of the "
+                   "solver's fields (flow::section_fluxes); coefficients on rho U0^2 chord / 2";
+    if (!final_flux_.empty()) {
+      std::vector<double> cd;
+      for (double d : final_flux_) cd.push_back(d / q_ref_);
+      m["final_drag_coefficient"] = cd;
+    }
+    const std::size_t n = flux_time_.size();
+    if (n == 0 || ns == 0) return m;
+    std::vector<double> mean(ns, 0.0);
+    double mass = 0.0;
+    for (std::size_t t = 0; t < n; ++t)
+      for (std::size_t k = 0; k < ns; ++k) {
+        mean[k] += flux_drag_[t * ns + k] / q_ref_ / static_cast<double>(n);
+        mass = std::max(mass, std::abs(flux_mass_[t * ns + k]));
+      }
+    const auto [lo, hi] = std::minmax_element(mean.begin(), mean.end());
+    double all = 0.0;
+    for (double v : mean) all += v / static_cast<double>(ns);
+    m["last_quarter_mean"] = {{"drag_coefficient", mean},
+                              {"samples", n},
+                              {"from_time", flux_time_.front()},
+                              {"mean_over_sections", all},
+                              {"spread_over_sections", *hi - *lo},
+                              {"max_relative_mass_flux_difference", mass}};
+    m["pressure_drag_coefficient"] = pressure_drag;
+    m["relative_difference"] = all / pressure_drag - 1.0;
+    return m;
   }
 
   // The progress line on standard error, at most once every progress_every_ seconds (after
@@ -632,6 +749,7 @@ class FreeSurfaceRun {
       if (n > 0) {
         j["last_quarter_mean"] = {{"circulation", sg / n}, {"lift_coefficient", sl / n / q_ref_},
                                   {"drag_coefficient", sd / n / q_ref_}, {"drag_per_rho", sd / n}};
+        if (!c_.flux_sections.empty()) j["momentum_flux"] = momentum_flux_summary(sd / n / q_ref_);
         if (c_.linear_amplitude > 0)  // linear theory: R / rho = g A^2 / 4 (energy flux of the train)
           j["linear_wave_resistance_per_rho"] = g * c_.linear_amplitude * c_.linear_amplitude / 4;
       }
@@ -743,6 +861,10 @@ class FreeSurfaceRun {
   std::vector<long> output_step_;  ///< the step of each pvd_ entry
   std::vector<ForceSample> force_history_;
   std::vector<double> probe_t_, probe_eta_, energy_;
+  /// [momentum_flux] samples: times, and per sample the drag (per rho) and the relative
+  /// mass-flux difference at each section (sample-major)
+  std::vector<double> flux_time_, flux_drag_, flux_mass_;
+  std::vector<double> final_flux_;  ///< drag per rho at each section, of the final state
   std::string failure_;
 };
 

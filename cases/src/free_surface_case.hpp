@@ -52,6 +52,12 @@ struct FreeSurfaceCase {
   /// final computed profile inside the window (window_begin..window_end) is compared with.
   std::filesystem::path data_file;
   double data_unit = 0.01;
+  /// [momentum_flux]: the drag from the momentum balance between the section x =
+  /// flux_upstream and each of flux_sections (m; flow::section_fluxes and
+  /// flow::momentum_flux_drag on the solver's fields), evaluated at the end of every step
+  /// of the last quarter of the run and at the final state; empty: not evaluated.
+  double flux_upstream = 0.0;
+  std::vector<double> flux_sections;
 };
 
 /// Reads a free-surface case with its --set overrides (case_overrides.hpp); the grid input

@@ -2,6 +2,7 @@
 #include "segwave/flow/derived.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "segwave/core/differences.hpp"
@@ -71,6 +72,105 @@ PointField point_gradient(const LaplaceSolver& solver, const Coordinates& xy, co
     out.y[g] = (-et_x * xi_p + xi_x * et_p) / det;
   }
   return out;
+}
+
+namespace {
+
+// The chord of the line x = x0 through a quadrilateral cell (corners in order, straight
+// edges): its lowest and highest y; false if the line misses the cell or only touches it.
+bool cell_chord(const std::array<double, 4>& cx, const std::array<double, 4>& cy, double x0, double& lo, double& hi) {
+  lo = INFINITY, hi = -INFINITY;
+  for (int e = 0; e < 4; ++e) {
+    const double xa = cx[e], ya = cy[e], xb = cx[(e + 1) % 4], yb = cy[(e + 1) % 4];
+    if (x0 < std::min(xa, xb) || x0 > std::max(xa, xb)) continue;
+    if (xa == xb) {
+      lo = std::min({lo, ya, yb}), hi = std::max({hi, ya, yb});
+      continue;
+    }
+    const double y = ya + (x0 - xa) / (xb - xa) * (yb - ya);
+    lo = std::min(lo, y), hi = std::max(hi, y);
+  }
+  return hi > lo;
+}
+
+// (xi, eta) in [0, 1]^2 of the point (x, y) under the cell's bilinear map, by Newton from
+// the centre.
+std::array<double, 2> bilinear_inverse(const std::array<double, 4>& cx, const std::array<double, 4>& cy, double x,
+                                       double y) {
+  double a = 0.5, b = 0.5;
+  for (int it = 0; it < 50; ++it) {
+    const std::array<double, 4> w{(1 - a) * (1 - b), a * (1 - b), a * b, (1 - a) * b};
+    const std::array<double, 4> wa{-(1 - b), 1 - b, b, -b}, wb{-(1 - a), -a, a, 1 - a};
+    double fx = -x, fy = -y, xa = 0, xb = 0, ya = 0, yb = 0;
+    for (int k = 0; k < 4; ++k) {
+      fx += w[k] * cx[k], fy += w[k] * cy[k];
+      xa += wa[k] * cx[k], xb += wb[k] * cx[k], ya += wa[k] * cy[k], yb += wb[k] * cy[k];
+    }
+    const double det = xa * yb - xb * ya;
+    const double da = (yb * fx - xb * fy) / det, db = (-ya * fx + xa * fy) / det;
+    a -= da, b -= db;
+    if (std::abs(da) + std::abs(db) < 1e-14) break;
+  }
+  return {std::clamp(a, 0.0, 1.0), std::clamp(b, 0.0, 1.0)};
+}
+
+}  // namespace
+
+std::vector<SectionFlux> section_fluxes(const Linking& L, const Coordinates& xy, const PointField& gradient,
+                                        const std::vector<double>& x0, double U, double gravity) {
+  struct Chord {
+    double lo, hi;
+    std::size_t cell;
+  };
+  const auto& cells = L.cells();
+  std::vector<SectionFlux> out;
+  static constexpr std::array<double, 4> gauss_t{-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                                 0.8611363115940526};
+  static constexpr std::array<double, 4> gauss_w{0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                                 0.3478548451374538};
+  for (const double x : x0) {
+    std::vector<Chord> chords;
+    std::array<double, 4> cx{}, cy{};
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      for (int k = 0; k < 4; ++k) cx[k] = xy.x[cells[c].points[k]], cy[k] = xy.y[cells[c].points[k]];
+      if (x < *std::min_element(cx.begin(), cx.end()) || x > *std::max_element(cx.begin(), cx.end())) continue;
+      double lo = 0, hi = 0;
+      if (cell_chord(cx, cy, x, lo, hi)) chords.push_back({lo, hi, c});
+    }
+    SEGWAVE_REQUIRE(!chords.empty(), "flow: the section x = " << x << " misses the grid");
+    std::sort(chords.begin(), chords.end(), [](const Chord& a, const Chord& b) { return a.lo < b.lo; });
+    SectionFlux f;
+    f.x = x;
+    f.bottom = chords.front().lo;
+    double covered = f.bottom;
+    const double gap = 1e-9 * std::max(1.0, std::abs(f.bottom));
+    for (const Chord& ch : chords) {
+      if (ch.hi <= covered) continue;
+      SEGWAVE_REQUIRE(ch.lo <= covered + gap, "flow: the section x = " << x << " crosses a gap in the grid between y = "
+                                                                       << covered << " and " << ch.lo);
+      const auto& pts = cells[ch.cell].points;
+      for (int k = 0; k < 4; ++k) cx[k] = xy.x[pts[k]], cy[k] = xy.y[pts[k]];
+      const double lo = covered, half = 0.5 * (ch.hi - lo), mid = 0.5 * (ch.hi + lo);
+      for (int q = 0; q < 4; ++q) {
+        const double y = mid + half * gauss_t[q];
+        const auto [a, b] = bilinear_inverse(cx, cy, x, y);
+        const std::array<double, 4> w{(1 - a) * (1 - b), a * (1 - b), a * b, (1 - a) * b};
+        double gx = 0, gy = 0;
+        for (int k = 0; k < 4; ++k) gx += w[k] * gradient.x[pts[k]], gy += w[k] * gradient.y[pts[k]];
+        const double u = U + gx, v = gy, dy = half * gauss_w[q];
+        f.mass += u * dy;
+        f.flow_force += (0.5 * U * U + 0.5 * (u * u - v * v) - gravity * y) * dy;
+      }
+      covered = ch.hi;
+    }
+    f.top = covered;
+    out.push_back(f);
+  }
+  return out;
+}
+
+double momentum_flux_drag(const SectionFlux& a, const SectionFlux& b, double U) {
+  return a.flow_force - b.flow_force - U * (a.mass - b.mass);
 }
 
 BodyLoop body_loop(const Linking& L, const std::vector<grid::SideRef>& pieces) {

@@ -20,6 +20,40 @@ struct PointField {
 };
 PointField point_gradient(const LaplaceSolver& solver, const grid::Coordinates& xy, const Potential& potential);
 
+/// Integrals over a vertical section x = x0 of a grid, from its lowest crossing to its
+/// highest (a free-surface grid: the bottom to the surface), of a stream U along +x plus a
+/// gradient field (phi_x, phi_y) given at every global point (point_gradient), interpolated
+/// bilinearly in each unique cell (Linking::cells(), the cell's bilinear map inverted) and
+/// integrated over each cell's chord of the line by 4-point Gauss-Legendre; where cells
+/// overlap, each stretch of the line is taken from one of them. Junction polygons are not
+/// covered: a line through one is a gap.
+/// With u = U + phi_x, v = phi_y and the steady Bernoulli pressure of a stream that is
+/// uniform at y < 0 under a still surface y = 0 where p = 0,
+///   p / rho = U^2 / 2 - (u^2 + v^2) / 2 - g y,
+/// mass = int u dy (m^2/s) and flow_force = int (p / rho + u^2) dy (m^3/s^2). In a steady
+/// flow the x-force on the body between two sections a < b (per unit span / rho) is
+/// flow_force(a) - flow_force(b), and mass(a) = mass(b); see momentum_flux_drag.
+struct SectionFlux {
+  double x = 0.0;
+  double bottom = 0.0, top = 0.0;  ///< the line's lowest and highest crossing of the grid
+  double mass = 0.0;
+  double flow_force = 0.0;
+};
+/// The integrals at each of the sections x0 (any order). Throws segwave::Error if a line
+/// misses the grid or crosses a gap in it (e.g. a body).
+std::vector<SectionFlux> section_fluxes(const grid::Linking& linking, const grid::Coordinates& xy,
+                                        const PointField& gradient, const std::vector<double>& x0, double U,
+                                        double gravity);
+
+/// The x-force on what lies between an upstream section a and a downstream one b, per unit
+/// span / rho, from the momentum balance of a steady flow: flow_force(a) - flow_force(b) -
+/// U (mass(a) - mass(b)). In a steady flow the mass fluxes are equal and the last term is
+/// zero; in an unsteady one it is the rate of change of the U-momentum between the sections
+/// (U times the rate of change of their volume), so the difference is exact for a steady
+/// state and free of the volume's change otherwise. Equivalently, with u' = phi_x, the
+/// difference of int (u'^2 - v^2) / 2 dy - g top^2 / 2 between b and a.
+double momentum_flux_drag(const SectionFlux& upstream, const SectionFlux& downstream, double U);
+
 /// A body on a fixed side, points k = 0..N in side order. If the side closes on itself
 /// (an O-grid's self-matched East/West), the loop stops where the first point recurs, so
 /// point N is point 0 seen from the B side of the cut (phi_N = phi_0 + jump).

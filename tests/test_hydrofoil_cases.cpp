@@ -135,6 +135,41 @@ TEST(DuncanCase, CutDownRunAgainstTheMeasuredProfile) {
   EXPECT_TRUE(fs::exists(dir / "run" / "duncan_profile.csv"));
 }
 
+TEST(DuncanCase, CutDownMomentumFluxDragAgainstThePressureDrag) {
+  // The momentum balance between a section upstream (x = -0.9 m) and sections behind the
+  // foil gives the drag (exact in a steady state of the continuous problem); on the coarse
+  // level (level 0, to 12 s as the study) against the pressure drag, both last-quarter
+  // means. The near-body figure is the mean over the sections 0.4 to 0.8 m (one wavelength:
+  // a single section's error depends on its phase in the train). Level 0 gives -50 %
+  // (its train carries half the momentum the drag puts in), level 1 -6.6 %, level 2 -1.5 %
+  // (docs/validation.md, "Wave resistance"); the mass flux is the upstream one to 0.2 %.
+  const fs::path dir = fresh("duncan_momentum_flux");
+  const fs::path file = case_harness::case_variant(
+      cases / "duncan1983" / "resolution" / "coarse.toml", dir, "duncan_coarse.toml",
+      {{"data = ", "data = \"" + (cases / "duncan1983" / "duncan1983_h21cm.txt").string() + "\""},
+       {"output_every = ", "output_every = 2000"}});
+  std::string err;
+  ASSERT_EQ(run({"run", file.string(), "--out", (dir / "run").string()}, &err), 0) << err;
+  const auto j = case_harness::read_summary(dir / "run");
+  ASSERT_TRUE(j.contains("momentum_flux")) << j.dump(2);
+  const auto& m = j["momentum_flux"];
+  const std::vector<double> x = m["sections"], cd = m["last_quarter_mean"]["drag_coefficient"];
+  ASSERT_EQ(cd.size(), x.size());
+  double near = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (x[k] >= 0.4 - 1e-9 && x[k] <= 0.8 + 1e-9) near += cd[k], ++n;
+  ASSERT_EQ(n, 5);
+  near /= n;
+  const double pressure = m["pressure_drag_coefficient"];
+  EXPECT_NEAR(pressure, j["last_quarter_mean"]["drag_coefficient"].get<double>(), 1e-15);
+  std::printf("Duncan, coarse: momentum-flux drag %.5f (0.4 to 0.8 m), pressure drag %.5f: %+.3f\n", near, pressure,
+              near / pressure - 1);
+  EXPECT_LT(std::abs(near / pressure - 1), 0.55);
+  EXPECT_LT(m["last_quarter_mean"]["max_relative_mass_flux_difference"].get<double>(), 3e-3);
+  for (double c : cd) EXPECT_GT(c, 0.0);
+}
+
 TEST(DeepFoilCase, CutDownLiftWithinOnePercentOfLinearTheory) {
   // Duncan's foil three chords deep (cases/deep_foil) on level 0 of its grid (0.04 m surface
   // spacing, 96 body points), to 8 s as the full case: the lift, the mean over 6 to 8 s,

@@ -147,6 +147,7 @@ std::vector<BadInput> rows() {
       run("fs_surface_matched_side", "free_surface/surface_matched_side.toml", {"{in}:3: grid.surface = [[1, \"east\"]]: segment 1 side East of", "tank_grid.toml is a matched side"}),
       run("fs_table_typo", "free_surface/table_typo.toml", {"{in}:5: [free_surfce]: unknown table (allowed at the top level: stream, grid, body, boundary, wake)"}),
       run("fs_beach_length_0", "free_surface/beach_length_0.toml", {"{in}:11: beach[1].end = 1: equals start (a beach has a length)"}),
+      run("fs_momentum_flux_section_upstream", "free_surface/momentum_flux_section_upstream.toml", {"{in}: 2 problems", "{in}:11: momentum_flux.sections = [1.5, 0.5]: a section at x = 0.500000 m is not downstream of upstream = 1.000000 m", "{in}:11: momentum_flux.sections = [1.5, 0.5]: the momentum-flux drag needs a body (grid.body)"}),
       run("fs_reference_kind", "free_surface/reference_kind.toml", {"{in}:10: reference.kind = \"standing\": must be one of \"standing_wave\", \"cylinder\", \"duncan\""}),
       run("fs_body_grid_too_shallow", "free_surface/body_grid_too_shallow.toml", {"{in}: [body_grid]: the body's top is 0.03298 below the surface: with near-body layers of 0.008245 the top block would be 0.02473 high, less than the surface spacing 0.04: deepen the body or refine surface_spacing"}),
       // Body grids from parameters (grid/src/body_grid.cpp, cases/src/body_grid_input.cpp): a parameter set that cannot be gridded

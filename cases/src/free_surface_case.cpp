@@ -647,11 +647,16 @@ class FreeSurfaceRun {
       for (double d : final_flux_) cd.push_back(d / q_ref_);
       m["final_drag_coefficient"] = cd;
     }
-    const std::size_t n = flux_time_.size();
+    // The samples in the pressure drag's window, the last quarter of the whole run (a run
+    // resumed with a larger end_time may carry earlier ones).
+    const double from = 0.75 * state_.time;
+    std::size_t first = 0;
+    while (first < flux_time_.size() && flux_time_[first] < from) ++first;
+    const std::size_t n = flux_time_.size() - first;
     if (n == 0 || ns == 0) return m;
     std::vector<double> mean(ns, 0.0);
     double mass = 0.0;
-    for (std::size_t t = 0; t < n; ++t)
+    for (std::size_t t = first; t < flux_time_.size(); ++t)
       for (std::size_t k = 0; k < ns; ++k) {
         mean[k] += flux_drag_[t * ns + k] / q_ref_ / static_cast<double>(n);
         mass = std::max(mass, std::abs(flux_mass_[t * ns + k]));
@@ -661,7 +666,7 @@ class FreeSurfaceRun {
     for (double v : mean) all += v / static_cast<double>(ns);
     m["last_quarter_mean"] = {{"drag_coefficient", mean},
                               {"samples", n},
-                              {"from_time", flux_time_.front()},
+                              {"from_time", flux_time_[first]},
                               {"mean_over_sections", all},
                               {"spread_over_sections", *hi - *lo},
                               {"max_relative_mass_flux_difference", mass}};

@@ -55,9 +55,10 @@ struct FreeSurfaceCase {
   /// [momentum_flux]: the drag from the momentum balance between the section x =
   /// flux_upstream and each of flux_sections (m; flow::section_fluxes and
   /// flow::momentum_flux_drag on the solver's fields), evaluated at the end of every step
-  /// of the last quarter of the run (t >= 0.75 end_time of the run taking the sample: a run
-  /// resumed with a larger end_time keeps the earlier run's samples; summary.json names the
-  /// first sample's time) and at the final state; empty: not evaluated.
+  /// of the last quarter of the run (t >= 0.75 end_time of the run taking the sample; the
+  /// summary averages those in the pressure drag's window, t >= 0.75 of the final time, and
+  /// names the first one's time: a run resumed with a larger end_time has none before its
+  /// resume) and at the final state; empty: not evaluated.
   double flux_upstream = 0.0;
   std::vector<double> flux_sections;
 };

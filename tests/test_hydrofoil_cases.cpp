@@ -141,7 +141,7 @@ TEST(DuncanCase, CutDownMomentumFluxDragAgainstThePressureDrag) {
   // level (level 0, to 12 s as the study) against the pressure drag, both last-quarter
   // means. The near-body figure is the mean over the sections 0.4 to 0.8 m (one wavelength:
   // a single section's error depends on its phase in the train). Level 0 gives -50 %
-  // (its train carries half the momentum the drag puts in), level 1 -6.6 %, level 2 -1.5 %
+  // (its train carries half the momentum the drag puts in), level 1 -6.5 %, level 2 +2.1 %
   // (docs/validation.md, "Wave resistance"); the mass flux is the upstream one to 0.2 %.
   const fs::path dir = fresh("duncan_momentum_flux");
   const fs::path file = case_harness::case_variant(

@@ -255,7 +255,8 @@ TEST(Restart, ConvergedRunRestartsInOneIteration) {
       << err.str();
   const auto qa = nlohmann::json::parse(slurp(dir / "a/quality.json"));
   const auto qb = nlohmann::json::parse(slurp(dir / "b/quality.json"));
-  EXPECT_GT(qa["iterations"].get<int>(), 10);
+  // The cold run does real work (Newton-Krylov from the transfinite start: 7 iterations).
+  EXPECT_GT(qa["iterations"].get<int>(), 5);
   EXPECT_TRUE(qb["converged"].get<bool>());
   EXPECT_EQ(qb["iterations"].get<int>(), 1);
   EXPECT_LT(qb["final_max_change"].get<double>(), 1e-9);

@@ -231,25 +231,33 @@ TEST(Elliptic, SorFastAndNewtonSolversReachTheSameGrid) {
     for (Side side : all_sides)
       if (seg.side(side).fixed()) seg.side(side).kseg = seg.number, seg.side(side).ksid = static_cast<int>(side);
   const Linking L = Linking::build(spec);
-  Coordinates a = initial_coordinates(spec, L), b = a, c = a;
+  Coordinates a = initial_coordinates(spec, L), b = a, c = a, d = a;
   const ControlSet ctl = control_functions(spec, L, a);
   EllipticGenerator gen(L);
   GenerationOptions o = fast(1e-13);
   ASSERT_TRUE(gen.generate(ctl, a, o).converged);
   o.solver = SolverKind::NewtonKrylov;
   ASSERT_TRUE(gen.generate(ctl, c, o).converged);
+  // The default of `segwave grid`: Newton converges here, so it produces the grid.
+  o.solver = SolverKind::Automatic;
+  const GenerationResult automatic = gen.generate(ctl, d, o);
+  ASSERT_TRUE(automatic.converged);
+  EXPECT_EQ(automatic.used, SolverKind::NewtonKrylov);
+  EXPECT_EQ(automatic.discarded_newton_iterations, 0);
   o.solver = SolverKind::Sor;
   o.sor_absolute_test = true;
   o.sor.max_iterations = 50000;
   o.sor.relaxation = 1.7;
   ASSERT_TRUE(gen.generate(ctl, b, o).converged);
-  double d = 0, dn = 0;
+  double ds = 0, dn = 0, da = 0;
   for (int g = 0; g < L.n_points(); ++g) {
-    d = std::max(d, std::hypot(a.x[g] - b.x[g], a.y[g] - b.y[g]));
+    ds = std::max(ds, std::hypot(a.x[g] - b.x[g], a.y[g] - b.y[g]));
     dn = std::max(dn, std::hypot(a.x[g] - c.x[g], a.y[g] - c.y[g]));
+    da = std::max(da, std::hypot(a.x[g] - d.x[g], a.y[g] - d.y[g]));
   }
-  EXPECT_LT(d, 1e-9);
+  EXPECT_LT(ds, 1e-9);
   EXPECT_LT(dn, 1e-11);  // both to a max point change of 1e-13
+  EXPECT_LT(da, 1e-11);
 }
 
 TEST(Elliptic, WarmStartFromTheConvergedGridTakesOneStep) {

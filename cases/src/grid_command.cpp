@@ -37,7 +37,7 @@ struct GridOptions {
   std::string input;
   std::string restart;
   std::string out;
-  std::string solver = "fast";
+  std::string solver = "auto";
   double tolerance = 1e-9;
   int max_iterations = 200;
   bool no_control = false;
@@ -105,10 +105,11 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
 
   // 2. Generation.
   GenerationOptions go;
-  SEGWAVE_REQUIRE(opt.solver == "fast" || opt.solver == "newton" || opt.solver == "sor",
-                  "--solver " << opt.solver << ": use 'fast', 'newton' or 'sor'");
+  SEGWAVE_REQUIRE(opt.solver == "auto" || opt.solver == "fast" || opt.solver == "newton" || opt.solver == "sor",
+                  "--solver " << opt.solver << ": use 'auto', 'fast', 'newton' or 'sor'");
   go.solver = opt.solver == "sor"      ? SolverKind::Sor
               : opt.solver == "newton" ? SolverKind::NewtonKrylov
+              : opt.solver == "auto"   ? SolverKind::Automatic
                                        : SolverKind::PicardLu;
   go.tolerance = opt.tolerance;
   go.max_iterations = opt.max_iterations;
@@ -164,6 +165,10 @@ int run_grid(const GridOptions& opt, std::ostream& out, std::ostream& err) {
   nlohmann::json j;
   j["input"] = opt.restart.empty() ? opt.input : opt.restart;
   j["solver"] = opt.solver;
+  j["solver_used"] = res.used == SolverKind::Sor            ? "sor"
+                     : res.used == SolverKind::NewtonKrylov ? "newton"
+                                                            : "fast";
+  j["discarded_newton_iterations"] = res.discarded_newton_iterations;
   j["converged"] = res.converged;
   j["iterations"] = res.iterations;
   j["factorisations"] = res.n_factorisations;
@@ -206,9 +211,10 @@ Subcommand add_grid_command(CLI::App& parent) {
   sub->add_option("--restart", opt->restart, "restart file of an earlier run (its mesh is the initial guess)");
   sub->add_option("--out", opt->out, "output directory")->required();
   sub->add_option("--solver", opt->solver,
-                  "fast (Picard with a kept sparse LU, default), newton (Newton-Krylov with algebraic multigrid; "
-                  "not robust on strongly controlled grids) or sor (INMESH point SOR)")
-      ->check(CLI::IsMember({"fast", "newton", "sor"}));
+                  "auto (default: newton, and fast from the starting grid where newton stalls), fast (Picard with "
+                  "a kept sparse LU), newton (Newton-Krylov with algebraic multigrid; not robust on strongly "
+                  "controlled grids) or sor (INMESH point SOR)")
+      ->check(CLI::IsMember({"auto", "fast", "newton", "sor"}));
   // Ranges said as the program reads them (CLI11's own range text is for doubles).
   const CLI::Validator tolerance(
       [](std::string& v) {
@@ -218,7 +224,7 @@ Subcommand add_grid_command(CLI::App& parent) {
                    : "'" + v + "': the tolerance must be a number in (0, 1]";
       },
       "(0, 1]");
-  sub->add_option("--tolerance", opt->tolerance, "fast solver: converged when the max point change < this")
+  sub->add_option("--tolerance", opt->tolerance, "auto, fast and newton solvers: converged when the max point change < this")
       ->check(tolerance);
   sub->add_option("--max-iterations", opt->max_iterations, "fast solver iteration limit (SOR uses MAX of card (1))")
       ->check(CLI::Range(1, 1000000));

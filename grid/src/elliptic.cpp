@@ -233,6 +233,7 @@ GenerationResult EllipticGenerator::generate(const ControlSet& control, Coordina
     case SolverKind::Sor: r = generate_sor(control, xy, options); break;
     case SolverKind::PicardLu: r = generate_picard_lu(control, xy, options); break;
     case SolverKind::NewtonKrylov: r = generate_newton(control, xy, options); break;
+    case SolverKind::Automatic: r = generate_automatic(control, xy, options); break;
   }
   r.seconds = now_seconds() - t0;
   return r;
@@ -245,6 +246,7 @@ GenerationResult EllipticGenerator::generate_sor(const ControlSet& control, Coor
   SEGWAVE_REQUIRE(p.relaxation > 0 && p.relaxation < 2, "SOR relaxation factor RF = " << p.relaxation
                                                                                       << " must lie in (0, 2)");
   GenerationResult res;
+  res.used = SolverKind::Sor;
   double X[9], Y[9], c[9];
   for (int it = 1; it <= p.max_iterations; ++it) {
     IterationRecord rec{it, 0.0, 0.0, false};
@@ -470,6 +472,7 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
                                                       const GenerationOptions& o) {
   const int n = static_cast<int>(free_.size());
   GenerationResult res;
+  res.used = SolverKind::PicardLu;
   if (n == 0) {
     res.converged = true;
     return res;
@@ -529,10 +532,36 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
   return res;
 }
 
+GenerationResult EllipticGenerator::generate_automatic(const ControlSet& control, Coordinates& xy,
+                                                      const GenerationOptions& o) {
+  SEGWAVE_REQUIRE(o.newton_stall_window >= 1, "automatic generation: stall window " << o.newton_stall_window
+                                                                                     << " (need >= 1)");
+  const Coordinates start = xy;
+  NewtonAttempt attempt;
+  std::string why;
+  try {
+    GenerationResult r = generate_newton(control, xy, o, &attempt);
+    if (r.converged) return r;
+    why = attempt.stalled ? "stalled" : "reached the iteration limit";
+  } catch (const NumericalError& e) {
+    // A Newton step that cannot be taken (line search, multigrid breakdown, a non-finite
+    // value) ends the attempt; the reason is kept for the record.
+    why = std::string("failed (") + e.what() + ")";
+  }
+  if (o.log)
+    *o.log << "Newton-Krylov " << why << " after " << attempt.iterations
+           << " iterations; Picard-LU from the starting grid\n";
+  xy = start;
+  GenerationResult r = generate_picard_lu(control, xy, o);
+  r.discarded_newton_iterations = attempt.iterations;
+  return r;
+}
+
 GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, Coordinates& xy,
-                                                   const GenerationOptions& o) {
+                                                   const GenerationOptions& o, NewtonAttempt* guard) {
   const int n = static_cast<int>(free_.size());
   GenerationResult res;
+  res.used = SolverKind::NewtonKrylov;
   if (n == 0) {
     res.converged = true;
     return res;
@@ -574,6 +603,7 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
   assemble_jacobian(control, xy, J);
   double rnorm = norm(J.rx, J.ry), previous_norm = 0.0, eta = o.newton_forcing;
   for (int it = 1; it <= o.max_iterations; ++it) {
+    if (guard) guard->iterations = it;  // attempted, also when this step throws
     IterationRecord rec{it, 0.0, 0.0, false};
     // The multigrid is renewed where the operator moved away from the one it was built for
     // (entries of rows scaled to a unit diagonal): from a cold start in the first few
@@ -638,8 +668,20 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
     res.history.push_back(rec);
     res.iterations = it;
     res.converged = rec.max_change < o.tolerance;
-    log_line(o, rec, res.converged || it == o.max_iterations);
-    if (res.converged) break;
+    const int w = o.newton_stall_window;
+    bool stop = false;
+    if (guard && !res.converged && it > w) {
+      // Smallest change in the window against the smallest before it.
+      double before = std::numeric_limits<double>::infinity(), recent = before;
+      for (int k = 0; k < it; ++k) {
+        double& m = k < it - w ? before : recent;
+        m = std::min(m, res.history[k].max_change);
+      }
+      stop = recent > 0.1 * before;
+      guard->stalled = stop;
+    }
+    log_line(o, rec, res.converged || stop || it == o.max_iterations);
+    if (res.converged || stop) break;
   }
   return res;
 }

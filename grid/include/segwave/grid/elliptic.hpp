@@ -52,7 +52,13 @@ ControlSet laplace_control(const Linking& linking);
 ///    (amg.hpp) of the mean of the Jacobian's x-x and y-y blocks; the hierarchy is kept
 ///    (also across calls) until that operator moves by multigrid_renewal; a backtracking
 ///    line search on the residual keeps every accepted grid unfolded.
-enum class SolverKind { Sor, PicardLu, NewtonKrylov };
+///  - Automatic: NewtonKrylov while it converges; where it stalls (no tenfold fall of the
+///    max point change within newton_stall_window iterations, a failed line search, a
+///    multigrid breakdown, the iteration limit) PicardLu from the starting grid. Newton's
+///    method converges quadratically from the transfinite start of smooth grids (the bump
+///    channel: 7 iterations) and stalls on grids with strong spacing control (the C-grid
+///    foil near a max change of 1e-4), which PicardLu converges.
+enum class SolverKind { Sor, PicardLu, NewtonKrylov, Automatic };
 
 /// One line of the convergence record.
 struct IterationRecord {
@@ -83,6 +89,9 @@ struct GenerationOptions {
   /// NewtonKrylov: the multigrid is rebuilt when an entry of its operator (rows scaled to
   /// a unit diagonal) has moved by more than this since it was built.
   double multigrid_renewal = 0.05;
+  /// Automatic: Newton-Krylov has stalled when its smallest max point change of the last
+  /// this many iterations is above a tenth of the smallest before them.
+  int newton_stall_window = 5;
   /// PicardLu: depth of the Anderson acceleration of the fixed-point iteration (0: off).
   int anderson_depth = 4;
   /// PicardLu: the Anderson history runs across new factorisations (else it restarts at
@@ -103,9 +112,13 @@ struct GenerationOptions {
 struct GenerationResult {
   bool converged = false;
   int iterations = 0;
-  int n_factorisations = 0;
+  int n_factorisations = 0;  ///< numeric LU factorisations (PicardLu) or multigrid setups (NewtonKrylov)
   double seconds = 0.0;
-  std::vector<IterationRecord> history;
+  std::vector<IterationRecord> history;  ///< of the solver that produced the grid
+  /// Automatic: the Newton-Krylov iterations spent before it stalled and PicardLu took
+  /// over from the starting grid (0: Newton-Krylov produced the grid).
+  int discarded_newton_iterations = 0;
+  SolverKind used = SolverKind::PicardLu;  ///< the solver that produced the grid
 };
 
 /// Reusable generator for one topology: the sparsity pattern and the symbolic
@@ -139,7 +152,15 @@ class EllipticGenerator {
   GenerationResult generate_sor(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
   struct NewtonState;
   GenerationResult generate_picard_lu(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
-  GenerationResult generate_newton(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
+  /// An Automatic attempt: iterations made (also when a step throws), stopped as stalled.
+  struct NewtonAttempt {
+    int iterations = 0;
+    bool stalled = false;
+  };
+  /// With guard: stops (converged = false, guard->stalled) where the Automatic test says so.
+  GenerationResult generate_newton(const ControlSet& control, Coordinates& xy, const GenerationOptions& options,
+                                   NewtonAttempt* guard = nullptr);
+  GenerationResult generate_automatic(const ControlSet& control, Coordinates& xy, const GenerationOptions& options);
   /// Newton system at xy, rows scaled as in assemble_linearised: the Jacobian's four
   /// blocks on the lagged-coefficient pattern, the right-hand sides, and the matrix of the
   /// preconditioner: the mean of the x-x and y-y blocks without the derivative of the row

@@ -165,7 +165,9 @@ struct EllipticGenerator::Factor {
 // preconditioner, the matrix that hierarchy was built from, and the Krylov workspace.
 struct EllipticGenerator::NewtonState {
   AmgHierarchy amg;
-  std::vector<double> built_from;  ///< (Jxx + Jyy) / 2 at the last multigrid setup
+  std::vector<double> built_from;  ///< (Jxx + Jyy) / 2 at the last multigrid setup or refresh
+  int krylov_after_setup = -1;     ///< Krylov steps of the first solve after the last setup (-1: none yet)
+  int krylov_last = 0;             ///< Krylov steps of the last solve
   std::vector<double> rhs, step, tx, ty;
   detail::FgmresWorkspace krylov;
 };
@@ -567,7 +569,7 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
     return res;
   }
   SEGWAVE_REQUIRE(o.newton_forcing > 0 && o.newton_forcing < 1 && o.krylov_iterations >= 1 &&
-                      o.multigrid_renewal > 0 && o.multigrid_cycles >= 1,
+                      o.multigrid_renewal > 0 && o.multigrid_cycles >= 1 && o.multigrid_growth >= 0,
                   "Newton-Krylov generation: forcing " << o.newton_forcing << " (need 0 < forcing < 1), Krylov steps "
                                                        << o.krylov_iterations << ", multigrid renewal "
                                                        << o.multigrid_renewal << ", cycles " << o.multigrid_cycles);
@@ -605,13 +607,16 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
   for (int it = 1; it <= o.max_iterations; ++it) {
     if (guard) guard->iterations = it;  // attempted, also when this step throws
     IterationRecord rec{it, 0.0, 0.0, false};
-    // The multigrid is renewed where the operator moved away from the one it was built for
-    // (entries of rows scaled to a unit diagonal): from a cold start in the first few
-    // iterations, on a slowly moving grid rarely (it is kept across calls).
+    // The multigrid follows the operator (entries of rows scaled to a unit diagonal): where
+    // it moved by more than multigrid_renewal since the last renewal, the coarse operators
+    // are recomputed with the kept splitting and interpolation (a Galerkin product, a fifth
+    // of a setup); a new setup is made at the start and where the Krylov steps of a solve
+    // grew by more than multigrid_growth over those of the first solve after the last setup.
     double moved = S.amg.empty() ? 1.0 : 0.0;
     for (std::size_t k = 0; k < col_.size() && moved <= o.multigrid_renewal; ++k)
       moved = std::max(moved, std::abs(J.preconditioner[k] - S.built_from[k]));
-    if (moved > o.multigrid_renewal) {
+    const bool grown = S.krylov_after_setup >= 0 && S.krylov_last > S.krylov_after_setup + o.multigrid_growth;
+    if (S.amg.empty() || grown) {
       SparseMatrix m;
       m.n = n;
       m.row_ptr = row_ptr_;
@@ -619,8 +624,12 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
       m.value = J.preconditioner;
       S.amg.setup(m);
       S.built_from = J.preconditioner;
+      S.krylov_after_setup = -1;
       rec.refactorised = true;
       ++res.n_factorisations;
+    } else if (moved > o.multigrid_renewal) {
+      S.amg.update_values(J.preconditioner);
+      S.built_from = J.preconditioner;
     }
     // Forcing term (Eisenstat and Walker's second choice): the linear solve only as accurate
     // as the residual falls; at least 1e-2 (the last steps converge linearly at that rate).
@@ -628,7 +637,8 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
     previous_norm = rnorm;
     std::copy(J.rx.begin(), J.rx.end(), S.rhs.begin());
     std::copy(J.ry.begin(), J.ry.end(), S.rhs.begin() + n);
-    detail::fgmres(S.krylov, S.rhs, S.step, eta, o.krylov_iterations, 20, apply, precondition);
+    S.krylov_last = detail::fgmres(S.krylov, S.rhs, S.step, eta, o.krylov_iterations, 20, apply, precondition).iterations;
+    if (S.krylov_after_setup < 0) S.krylov_after_setup = S.krylov_last;
     double step_max = 0.0;
     for (double v : S.step) {
       if (!std::isfinite(v))

@@ -50,7 +50,8 @@ ControlSet laplace_control(const Linking& linking);
 ///    each step by flexible GMRES as accurate as the residual falls (Eisenstat-Walker),
 ///    preconditioned block-diagonally by V-cycles of classical algebraic multigrid
 ///    (amg.hpp) of the mean of the Jacobian's x-x and y-y blocks; the hierarchy is kept
-///    (also across calls) until that operator moves by multigrid_renewal; a backtracking
+///    (also across calls), its coarse operators recomputed where that operator moved by
+///    multigrid_renewal, set up anew where the Krylov steps grow; a backtracking
 ///    line search on the residual keeps every accepted grid unfolded.
 ///  - Automatic: NewtonKrylov while it converges; where it stalls (no tenfold fall of the
 ///    max point change within newton_stall_window iterations, a failed line search, a
@@ -86,9 +87,13 @@ struct GenerationOptions {
   int krylov_iterations = 40;
   /// NewtonKrylov: V-cycles per preconditioner application.
   int multigrid_cycles = 1;
-  /// NewtonKrylov: the multigrid is rebuilt when an entry of its operator (rows scaled to
-  /// a unit diagonal) has moved by more than this since it was built.
+  /// NewtonKrylov: the multigrid's coarse operators are recomputed (kept splitting and
+  /// interpolation) when an entry of its operator (rows scaled to a unit diagonal) has
+  /// moved by more than this since the last renewal.
   double multigrid_renewal = 0.05;
+  /// NewtonKrylov: a new multigrid setup is made when a solve took more than this many
+  /// Krylov steps above the first solve after the last setup.
+  int multigrid_growth = 2;
   /// Automatic: Newton-Krylov has stalled when its smallest max point change of the last
   /// this many iterations is above a tenth of the smallest before them.
   int newton_stall_window = 5;

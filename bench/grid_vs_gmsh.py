@@ -9,7 +9,10 @@ and the speed-up factors of the medians.
     /usr/bin/python3 bench/grid_vs_gmsh.py [--build build/release] [--repeats 3] [--before OTHER_BUILD]
 
 --before adds the default and the newton runs of another build (e.g. of an earlier commit)
-to the same alternation, for before/after tables measured in one run.
+to the same alternation, for before/after tables measured in one run. --warm runs each
+segwave command once untimed right before each timed run: the first segwave process after
+another program (Gmsh, the other build) was measured up to 20 % slower than the same
+process run twice (the exec, the page cache, the huge pages the kernel has free).
 """
 import argparse
 import os
@@ -37,6 +40,9 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build", "release"))
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--before", help="another build directory, run alongside (its default and newton)")
+    ap.add_argument("--warm", action="store_true",
+                    help="run each segwave command once, untimed, right before each of its timed runs (the timed "
+                         "run then does not depend on which program ran before it)")
     a = ap.parse_args()
     segwave = os.path.join(a.build, "cases", "segwave")
     deck = os.path.join(ROOT, "bench", "data", "bump_channel.toml")
@@ -58,6 +64,8 @@ def main():
         times = {k: [] for k in runs}
         for _ in range(a.repeats):
             for k, cmd in runs.items():
+                if a.warm and k != "gmsh":
+                    timed(cmd)
                 times[k].append(timed(cmd))
     med = {}
     for k, t in times.items():

@@ -74,6 +74,7 @@ void write_structured(const std::filesystem::path& file, const std::array<int, 3
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw binary, not base64
   writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(1);  // the fastest: these files are written often and read once
   writer->SetHeaderTypeToUInt64();
   SEGWAVE_REQUIRE(writer->Write() == 1, "cannot write " << file.string() << " (VTK error code "
                                                         << writer->GetErrorCode() << ")");

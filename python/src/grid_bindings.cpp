@@ -57,11 +57,15 @@ py::array_t<int> segment_ints(const GeneratedGrid& g, int s, bool kinds) {
 
 grid::GenerationOptions generation_options(const GeneratedGrid& g, const std::string& solver, double tolerance,
                                            int max_iterations) {
-  if (solver != "fast" && solver != "sor") throw py::value_error("solver '" + solver + "': use 'fast' or 'sor'");
+  if (solver != "auto" && solver != "fast" && solver != "newton" && solver != "sor")
+    throw py::value_error("solver '" + solver + "': use 'auto', 'fast', 'newton' or 'sor'");
   if (!(tolerance > 0)) throw py::value_error("tolerance " + std::to_string(tolerance) + ": must be > 0");
   if (max_iterations < 1) throw py::value_error("max_iterations " + std::to_string(max_iterations) + ": must be >= 1");
   grid::GenerationOptions o;
-  o.solver = solver == "sor" ? grid::SolverKind::Sor : grid::SolverKind::PicardLu;
+  o.solver = solver == "sor"      ? grid::SolverKind::Sor
+             : solver == "newton" ? grid::SolverKind::NewtonKrylov
+             : solver == "auto"   ? grid::SolverKind::Automatic
+                                  : grid::SolverKind::PicardLu;
   o.tolerance = tolerance;
   o.max_iterations = max_iterations;
   o.sor = g.spec.sor;
@@ -343,10 +347,11 @@ void bind_grid(py::module_& m) {
         run_generation(g, solver, tolerance, max_iterations, laplace, std::move(progress));
         return g;
       },
-      py::arg("input"), py::kw_only(), py::arg("solver") = "fast", py::arg("tolerance") = 1e-9,
+      py::arg("input"), py::kw_only(), py::arg("solver") = "auto", py::arg("tolerance") = 1e-9,
       py::arg("max_iterations") = 200, py::arg("laplace") = false, py::arg("progress") = py::none(),
-      "Generates the grid of a GridSpec or a file as `segwave grid` does (same points): solver 'fast' (PicardLu, "
-      "converged when the max point change < tolerance, at most max_iterations) or 'sor' (card (1)); laplace: "
+      "Generates the grid of a GridSpec or a file as `segwave grid` does (same points): solver 'auto' (the "
+      "default: Newton-Krylov, PicardLu from the starting grid where it stalls), 'fast' (PicardLu), 'newton' "
+      "(converged when the max point change < tolerance, at most max_iterations) or 'sor' (card (1)); laplace: "
       "ignore KSEG/KSID. progress(info) is called after every iteration with a dict (iteration, max_change, "
       "max_relative_change, refactorised); an exception it raises (or Ctrl-C) stops the generation");
   m.def(

@@ -165,7 +165,9 @@ struct EllipticGenerator::Factor {
 // preconditioner, the matrix that hierarchy was built from, and the Krylov workspace.
 struct EllipticGenerator::NewtonState {
   AmgHierarchy amg;
-  std::vector<double> built_from;  ///< (Jxx + Jyy) / 2 at the last multigrid setup
+  std::vector<double> built_from;  ///< (Jxx + Jyy) / 2 at the last multigrid setup or refresh
+  int krylov_after_setup = -1;     ///< Krylov steps of the first solve after the last setup (-1: none yet)
+  int krylov_last = 0;             ///< Krylov steps of the last solve
   std::vector<double> rhs, step, tx, ty;
   detail::FgmresWorkspace krylov;
 };
@@ -233,6 +235,7 @@ GenerationResult EllipticGenerator::generate(const ControlSet& control, Coordina
     case SolverKind::Sor: r = generate_sor(control, xy, options); break;
     case SolverKind::PicardLu: r = generate_picard_lu(control, xy, options); break;
     case SolverKind::NewtonKrylov: r = generate_newton(control, xy, options); break;
+    case SolverKind::Automatic: r = generate_automatic(control, xy, options); break;
   }
   r.seconds = now_seconds() - t0;
   return r;
@@ -245,6 +248,7 @@ GenerationResult EllipticGenerator::generate_sor(const ControlSet& control, Coor
   SEGWAVE_REQUIRE(p.relaxation > 0 && p.relaxation < 2, "SOR relaxation factor RF = " << p.relaxation
                                                                                       << " must lie in (0, 2)");
   GenerationResult res;
+  res.used = SolverKind::Sor;
   double X[9], Y[9], c[9];
   for (int it = 1; it <= p.max_iterations; ++it) {
     IterationRecord rec{it, 0.0, 0.0, false};
@@ -470,6 +474,7 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
                                                       const GenerationOptions& o) {
   const int n = static_cast<int>(free_.size());
   GenerationResult res;
+  res.used = SolverKind::PicardLu;
   if (n == 0) {
     res.converged = true;
     return res;
@@ -529,16 +534,42 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
   return res;
 }
 
+GenerationResult EllipticGenerator::generate_automatic(const ControlSet& control, Coordinates& xy,
+                                                      const GenerationOptions& o) {
+  SEGWAVE_REQUIRE(o.newton_stall_window >= 1, "automatic generation: stall window " << o.newton_stall_window
+                                                                                     << " (need >= 1)");
+  const Coordinates start = xy;
+  NewtonAttempt attempt;
+  std::string why;
+  try {
+    GenerationResult r = generate_newton(control, xy, o, &attempt);
+    if (r.converged) return r;
+    why = attempt.stalled ? "stalled" : "reached the iteration limit";
+  } catch (const NumericalError& e) {
+    // A Newton step that cannot be taken (line search, multigrid breakdown, a non-finite
+    // value) ends the attempt; the reason is kept for the record.
+    why = std::string("failed (") + e.what() + ")";
+  }
+  if (o.log)
+    *o.log << "Newton-Krylov " << why << " after " << attempt.iterations
+           << " iterations; Picard-LU from the starting grid\n";
+  xy = start;
+  GenerationResult r = generate_picard_lu(control, xy, o);
+  r.discarded_newton_iterations = attempt.iterations;
+  return r;
+}
+
 GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, Coordinates& xy,
-                                                   const GenerationOptions& o) {
+                                                   const GenerationOptions& o, NewtonAttempt* guard) {
   const int n = static_cast<int>(free_.size());
   GenerationResult res;
+  res.used = SolverKind::NewtonKrylov;
   if (n == 0) {
     res.converged = true;
     return res;
   }
   SEGWAVE_REQUIRE(o.newton_forcing > 0 && o.newton_forcing < 1 && o.krylov_iterations >= 1 &&
-                      o.multigrid_renewal > 0 && o.multigrid_cycles >= 1,
+                      o.multigrid_renewal > 0 && o.multigrid_cycles >= 1 && o.multigrid_growth >= 0,
                   "Newton-Krylov generation: forcing " << o.newton_forcing << " (need 0 < forcing < 1), Krylov steps "
                                                        << o.krylov_iterations << ", multigrid renewal "
                                                        << o.multigrid_renewal << ", cycles " << o.multigrid_cycles);
@@ -574,14 +605,18 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
   assemble_jacobian(control, xy, J);
   double rnorm = norm(J.rx, J.ry), previous_norm = 0.0, eta = o.newton_forcing;
   for (int it = 1; it <= o.max_iterations; ++it) {
+    if (guard) guard->iterations = it;  // attempted, also when this step throws
     IterationRecord rec{it, 0.0, 0.0, false};
-    // The multigrid is renewed where the operator moved away from the one it was built for
-    // (entries of rows scaled to a unit diagonal): from a cold start in the first few
-    // iterations, on a slowly moving grid rarely (it is kept across calls).
+    // The multigrid follows the operator (entries of rows scaled to a unit diagonal): where
+    // it moved by more than multigrid_renewal since the last renewal, the coarse operators
+    // are recomputed with the kept splitting and interpolation (a Galerkin product, a fifth
+    // of a setup); a new setup is made at the start and where the Krylov steps of a solve
+    // grew by more than multigrid_growth over those of the first solve after the last setup.
     double moved = S.amg.empty() ? 1.0 : 0.0;
     for (std::size_t k = 0; k < col_.size() && moved <= o.multigrid_renewal; ++k)
       moved = std::max(moved, std::abs(J.preconditioner[k] - S.built_from[k]));
-    if (moved > o.multigrid_renewal) {
+    const bool grown = S.krylov_after_setup >= 0 && S.krylov_last > S.krylov_after_setup + o.multigrid_growth;
+    if (S.amg.empty() || grown) {
       SparseMatrix m;
       m.n = n;
       m.row_ptr = row_ptr_;
@@ -589,8 +624,12 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
       m.value = J.preconditioner;
       S.amg.setup(m);
       S.built_from = J.preconditioner;
+      S.krylov_after_setup = -1;
       rec.refactorised = true;
       ++res.n_factorisations;
+    } else if (moved > o.multigrid_renewal) {
+      S.amg.update_values(J.preconditioner);
+      S.built_from = J.preconditioner;
     }
     // Forcing term (Eisenstat and Walker's second choice): the linear solve only as accurate
     // as the residual falls; at least 1e-2 (the last steps converge linearly at that rate).
@@ -598,7 +637,8 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
     previous_norm = rnorm;
     std::copy(J.rx.begin(), J.rx.end(), S.rhs.begin());
     std::copy(J.ry.begin(), J.ry.end(), S.rhs.begin() + n);
-    detail::fgmres(S.krylov, S.rhs, S.step, eta, o.krylov_iterations, 20, apply, precondition);
+    S.krylov_last = detail::fgmres(S.krylov, S.rhs, S.step, eta, o.krylov_iterations, 20, apply, precondition).iterations;
+    if (S.krylov_after_setup < 0) S.krylov_after_setup = S.krylov_last;
     double step_max = 0.0;
     for (double v : S.step) {
       if (!std::isfinite(v))
@@ -638,8 +678,20 @@ GenerationResult EllipticGenerator::generate_newton(const ControlSet& control, C
     res.history.push_back(rec);
     res.iterations = it;
     res.converged = rec.max_change < o.tolerance;
-    log_line(o, rec, res.converged || it == o.max_iterations);
-    if (res.converged) break;
+    const int w = o.newton_stall_window;
+    bool stop = false;
+    if (guard && !res.converged && it > w) {
+      // Smallest change in the window against the smallest before it.
+      double before = std::numeric_limits<double>::infinity(), recent = before;
+      for (int k = 0; k < it; ++k) {
+        double& m = k < it - w ? before : recent;
+        m = std::min(m, res.history[k].max_change);
+      }
+      stop = recent > 0.1 * before;
+      guard->stalled = stop;
+    }
+    log_line(o, rec, res.converged || stop || it == o.max_iterations);
+    if (res.converged || stop) break;
   }
   return res;
 }

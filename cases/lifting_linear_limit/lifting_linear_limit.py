@@ -18,9 +18,9 @@ squares), the same for the linear reference.
 Usage:
   /usr/bin/python3 cases/lifting_linear_limit/lifting_linear_limit.py [--out out/lifting_linear_limit]
       [--depths 2.0] [--alphas 0.5,1,2] [--digits 0004] [--levels 0] [--end-time 16] [--window 0.6,2.2] [--set KEY=VALUE ...]
-      [--at-time T] [--case FILE] [--linear-only]
+      [--at-time T] [--case FILE] [--linear-only] [--history] [--results NAME]
 (h/c in --depths, chord 0.203 m; --set is passed to every run, and names the run directories.)
-Writes OUT/results.json and prints the tables of the README. A finished run (its summary.json
+Writes OUT/results.json (or --results NAME) and prints the tables of the README. A finished run (its summary.json
 present) is not run again, so levels can be run as separate processes and the table assembled
 by a last call with all of them.
 """
@@ -29,6 +29,7 @@ import json
 import math
 import os
 import sys
+import tomllib
 
 import numpy as np
 
@@ -80,16 +81,23 @@ def fit_train(x, e, w):
     return math.hypot(c[0], c[1]), 2 * math.pi / k, zero_crossing_wavelength(x, e - local)
 
 
-def one_run(out, hc, level, alpha, args):
-    """Runs (if not done); returns {time: (x, eta)} for the outputs of the last two periods, the summary
-    and the mean circulation over those periods."""
+def out_dir(out, hc, level, alpha, args):
+    """The run's directory, named by its depth, level, incidence, --set overrides, section and case file."""
     tag = "".join(f"_{s.replace('=', '').replace('.', '')}" for s in args.set)
     tag += "" if args.digits == "0004" else f"_naca{args.digits}"
     tag += "" if args.case == CASE else "_" + os.path.splitext(os.path.basename(args.case))[0]
-    d = os.path.join(out, f"h{hc}_k{level}_a{alpha}{tag}")
+    return os.path.join(out, f"h{hc}_k{level}_a{alpha}{tag}")
+
+
+def one_run(out, hc, level, alpha, args):
+    """Runs (if not done); returns {time: (x, eta)} for the outputs of the last two periods, the summary
+    and the mean circulation over those periods."""
+    d = out_dir(out, hc, level, alpha, args)
     if not os.path.exists(os.path.join(d, "run", "summary.json")):
         os.makedirs(d, exist_ok=True)
-        every = 11 * 2**level  # about 4 outputs per period (the time step halves with the level)
+        spacing = next((float(v.split("=", 1)[1]) for v in reversed(args.set) if v.startswith("body_grid.surface_spacing=")),
+                       0.02)  # the case's level-0 surface spacing unless set
+        every = max(1, round(11 * 0.02 / spacing * 2**level))  # about 4 outputs per period (the step goes with the spacing)
         cmd = [os.path.join(BIN, "segwave"), "run", args.case, "--out", os.path.join(d, "run"),
                "--set", f"body_grid.incidence={alpha}", "--set", f"body_grid.depth={hc * CHORD}",
                "--set", f"body_grid.level={level}", "--set", f'body_grid.digits="{args.digits}"', "--set", f"free_surface.end_time={args.end_time}",
@@ -104,10 +112,50 @@ def one_run(out, hc, level, alpha, args):
     times = np.unique(fs[:, 0])
     if args.at_time:  # a longer run read as the run to that time (the stepping is causal)
         times = times[times <= args.at_time + 1e-9]
-    last = times[times >= times[-1] - 2 * PERIOD - 1e-9]
+    if not args.history:
+        last = times[times >= times[-1] - 2 * PERIOD - 1e-9]
+    else:  # every output from the end of the ramp (the steadiness history)
+        with open(os.path.join(d, "run", "case.toml"), "rb") as f:
+            last = times[times >= tomllib.load(f)["free_surface"]["ramp"] - 1e-9]
     fo = np.genfromtxt(os.path.join(d, "run", "forces.csv"), delimiter=",", names=True)
-    m = (fo["time"] >= last[0]) & (fo["time"] <= last[-1])
+    m = (fo["time"] >= times[-1] - 2 * PERIOD - 1e-9) & (fo["time"] <= times[-1] + 1e-9)
     return {round(t, 9): (fs[fs[:, 0] == t, 1], fs[fs[:, 0] == t, 2]) for t in last}, s, float(fo["circulation"][m].mean())
+
+
+def trapped_mode_excitation(ramp, k=K0 / 4):
+    """The start-up wave that stays with the body: k0 / 4, whose group velocity is U, at the body-frame
+    frequency Omega = sqrt(g k) - k U = g / (4 U) (period 2.05 s). A half-cosine ramp of the speed over `ramp`
+    seconds excites it in proportion to |int U'(t) / U Omega / (omega - k U(t)) exp(i (omega t - k X(t))) dt|,
+    X the distance travelled (the integral of the source's history by parts); only its ratios between ramps
+    are meant (the mode's spatial amplitude is not computed)."""
+    if ramp <= 0:
+        return math.nan
+    omega = math.sqrt(G * k)
+    t = np.linspace(0.0, ramp, 20001)
+    u = U * (1 - np.cos(math.pi * t / ramp)) / 2
+    du = U * math.pi / (2 * ramp) * np.sin(math.pi * t / ramp)
+    x = np.concatenate([[0.0], np.cumsum((u[1:] + u[:-1]) / 2 * np.diff(t))])
+    f = du / U * (omega - k * U) / (omega - k * u) * np.exp(1j * (omega * t - k * x))
+    return float(abs(np.sum((f[1:] + f[:-1]) / 2 * np.diff(t))))
+
+
+def steadiness_history(amplitudes):
+    """{time: amplitude} -> [(t, range over [t - 2 periods, t] over its mean)] for every t at least two periods
+    after the first output, and the earliest time from which that range stays below 0.5 % to the end (None if
+    it does not)."""
+    ts = sorted(amplitudes)
+    rows = []
+    for t in ts:
+        if t < ts[0] + 2 * PERIOD - 1e-9:
+            continue
+        v = np.array([amplitudes[u] for u in ts if t - 2 * PERIOD - 1e-9 <= u <= t])
+        rows.append((t, float(np.ptp(v) / v.mean())))
+    first = None
+    for t, r in reversed(rows):
+        if r >= 0.005:
+            break
+        first = t
+    return rows, first
 
 
 def line_fit(a, v):
@@ -129,6 +177,9 @@ def main():
     ap.add_argument("--set", action="append", default=[], help="KEY=VALUE passed to every run")
     ap.add_argument("--at-time", type=float, default=0.0, help="read the runs to this time (s); 0: to their end")
     ap.add_argument("--linear-only", action="store_true")
+    ap.add_argument("--results", default="results.json", help="the results file's name in OUT (lift_part_gci.py reads two)")
+    ap.add_argument("--history", action="store_true",
+                    help="print the steadiness (range over the preceding two periods) at every output after the ramp")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     w = [float(v) for v in args.window.split(",")]
@@ -161,18 +212,42 @@ def main():
             continue
         for level in [int(v) for v in args.levels.split(",")]:
             base, s0, g0 = one_run(args.out, hc, level, 0.0, args)
-            T = np.array([fit_train(x, e, w)[0] for x, e in base.values()])
+            t_base = max(base)
+            if args.history:
+                with open(os.path.join(out_dir(args.out, hc, level, 0.0, args), "run", "case.toml"), "rb") as f:
+                    ramp = tomllib.load(f)["free_surface"]["ramp"]
+                print(f"\nthe k0 / 4 start-up mode's excitation by the ramp ({ramp:g} s): {trapped_mode_excitation(ramp):.4f} "
+                      f"(3 s: {trapped_mode_excitation(3.0):.4f}, 6 s: {trapped_mode_excitation(6.0):.4f}, "
+                      f"10 s: {trapped_mode_excitation(10.0):.4f})")
+            T = np.array([fit_train(x, e, w)[0] for t, (x, e) in base.items() if t >= t_base - 2 * PERIOD - 1e-9])
+            if args.history:
+                hrows, first = steadiness_history({t: fit_train(x, e, w)[0] for t, (x, e) in base.items()})
+                print(f"\nlevel {level}, 0 deg: the thickness-only train's steadiness history (range over the preceding "
+                      f"2 periods / mean): " + ", ".join(f"{t:.2f} s {r:.2%}" for i, (t, r) in enumerate(hrows)
+                                                         if i == 0 or math.floor(t) != math.floor(hrows[i - 1][0]))
+                      + (f"; below 0.5 % from t = {first} s" if first else "; not below 0.5 % at the end"))
             print(f"\nlevel {level}: the thickness-only train at 0 deg, run {1e3 * T[-1]:.5f} mm against linear "
                   f"{1e3 * T_lin:.5f} mm: {T[-1] / T_lin:.4f} (range over the last two periods {np.ptp(T) / T.mean():.2%})")
             rows = []
             for a in alphas:
                 outs, s, ga = one_run(args.out, hc, level, a, args)
-                hist = []
+                t_end = max(outs)
+                hist, amp = [], {}
                 for t, (x, e) in outs.items():
                     if t in base:
                         assert np.allclose(x, base[t][0]), "the stations differ between incidences"
-                        hist.append(fit_train(x, e - base[t][1], w))
-                t_end = max(outs)
+                        f = fit_train(x, e - base[t][1], w)
+                        amp[t] = f[0]
+                        if t >= t_end - 2 * PERIOD - 1e-9:
+                            hist.append(f)
+                if args.history:
+                    hrows, first = steadiness_history(amp)
+                    print(f"\nlevel {level}, {a:g} deg: steadiness history (range over the preceding 2 periods / mean; "
+                          f"lift part per degree / linear)")
+                    for i, (t, r) in enumerate(hrows):  # the first output of every second, and the last
+                        if i == 0 or math.floor(t) != math.floor(hrows[i - 1][0]) or i == len(hrows) - 1:
+                            print(f"  t = {t:6.2f} s: {r:.2%}  ({amp[t] / a / lin[a]['window_per_degree']:.4f})")
+                    print(f"  below 0.5 % from t = {first} s to the end" if first else "  not below 0.5 % at the end")
                 x, e = outs[t_end]
                 A, lw, lz = fit_train(x, e - base[t_end][1], w)
                 hist = np.array(hist)  # rows: amplitude, 2 pi / k, zero-crossing wavelength
@@ -208,9 +283,9 @@ def main():
                   f"(window; far field {1e3 * l0:.5f}): {q0 / lw0 - 1:+.2%}; slope {q1 / q0:+.4f} 1/deg, residual "
                   f"{qres / q0:.1e}; run / linear {r0:.4f} + {r1:.4f} alpha; wavelength at alpha = 0: fit "
                   f"{rel(f0)}, zero-crossing {rel(z0)}")
-    with open(os.path.join(args.out, "results.json"), "w") as f:
+    with open(os.path.join(args.out, args.results), "w") as f:
         json.dump(results, f, indent=2)
-    print(f"\nwrote {os.path.join(args.out, 'results.json')}")
+    print(f"\nwrote {os.path.join(args.out, args.results)}")
 
 
 if __name__ == "__main__":

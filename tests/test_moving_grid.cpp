@@ -57,6 +57,41 @@ TEST(MovingGrid, ASmallMoveReusesTheFactorisation) {
   EXPECT_LE(r.iterations, 15);  // measured 14 (chord steps with the kept factorisation); the cold start takes 24
 }
 
+// A wave growing and travelling over 40 regenerations: the chord iteration keeps its factorisation
+// while the steps it costs stay below a new one's (UMFPACK's flop counts), and every grid is
+// the converged grid: a fresh generator (factorising at its first step) from the same start
+// lands on it to a few tolerances.
+TEST(MovingGrid, ATravellingWaveKeepsTheFactorisationAndConverges) {
+  grid::GenerationOptions o;
+  o.tolerance = 1e-9;
+  MovingGrid mg(example4(), top, o);
+  const auto& x = mg.stations();
+  int factorisations = 0, iterations = 0;
+  for (int stage = 1; stage <= 40; ++stage) {
+    std::vector<double> eta(x.size());
+    for (std::size_t k = 0; k < x.size(); ++k)
+      eta[k] = 1.0 + 0.004 * stage * std::sin(2 * std::numbers::pi * (x[k] - 0.05 * stage) / 1.5);
+    const auto r = mg.regenerate(eta);
+    ASSERT_TRUE(r.converged) << "stage " << stage;
+    factorisations += r.n_factorisations;
+    iterations += r.iterations;
+    if (stage % 10 != 0) continue;
+    MovingGrid fresh(example4(), top, o);
+    fresh.regenerate(eta);
+    double d = 0;
+    for (std::size_t g = 0; g < fresh.coordinates().x.size(); ++g)
+      d = std::max(d, std::hypot(mg.coordinates().x[g] - fresh.coordinates().x[g],
+                                 mg.coordinates().y[g] - fresh.coordinates().y[g]));
+    EXPECT_LT(d, 5e-9) << "stage " << stage;
+  }
+  // Measured: 4 renewals in 40 regenerations (460 chord steps), all at a call's start where
+  // the last call cost more than the mean since the factorisation; a generator without a
+  // kept factorisation makes 40.
+  EXPECT_LE(factorisations, 4);
+  EXPECT_GE(factorisations, 1);
+  EXPECT_LE(iterations, 470);
+}
+
 TEST(MovingGrid, AFoldingSurfaceStopsAndKeepsTheLastGoodGrid) {
   grid::GenerationOptions o;
   MovingGrid mg(example4(), top, o);

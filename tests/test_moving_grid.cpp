@@ -57,10 +57,9 @@ TEST(MovingGrid, ASmallMoveReusesTheFactorisation) {
   EXPECT_LE(r.iterations, 15);  // measured 14 (chord steps with the kept factorisation); the cold start takes 24
 }
 
-// A wave growing and travelling over 40 regenerations: the chord iteration keeps its factorisation
-// while the steps it costs stay below a new one's (UMFPACK's flop counts), and every grid is
-// the converged grid: a fresh generator (factorising at its first step) from the same start
-// lands on it to a few tolerances.
+// A wave growing and travelling over 40 regenerations: the chord iteration keeps its
+// factorisation, and every grid is the converged grid: a fresh generator (factorising at
+// its first step) from the same start lands on it to a few tolerances.
 TEST(MovingGrid, ATravellingWaveKeepsTheFactorisationAndConverges) {
   grid::GenerationOptions o;
   o.tolerance = 1e-9;
@@ -84,11 +83,9 @@ TEST(MovingGrid, ATravellingWaveKeepsTheFactorisationAndConverges) {
                                  mg.coordinates().y[g] - fresh.coordinates().y[g]));
     EXPECT_LT(d, 5e-9) << "stage " << stage;
   }
-  // Measured: 4 renewals in 40 regenerations (460 chord steps), all at a call's start where
-  // the last call cost more than the mean since the factorisation; a generator without a
-  // kept factorisation makes 40.
+  // Measured: no renewal in 40 regenerations (461 chord steps): the chord never stalls
+  // here; a generator without a kept factorisation makes 40.
   EXPECT_LE(factorisations, 4);
-  EXPECT_GE(factorisations, 1);
   EXPECT_LE(iterations, 470);
 }
 

@@ -154,8 +154,6 @@ struct EllipticGenerator::Factor {
     }
     values = a;
     factor_cost = kFactorisationWeight * info[UMFPACK_FLOPS];
-    spent = 0.0;
-    calls_since = 0;
   }
   void solve(const std::vector<int>& row_ptr, const std::vector<int>& col, const std::vector<double>& b,
              std::vector<double>& x) {
@@ -164,7 +162,7 @@ struct EllipticGenerator::Factor {
     solve_cost = info[UMFPACK_SOLVE_FLOPS];
   }
 
-  // The cost of the kept factorisation, in flops of a back-substitution (UMFPACK's counts:
+  // The cost of a factorisation, in flops of a back-substitution (UMFPACK's counts:
   // deterministic, so that the renewals, and with them the grids, repeat bit for bit).
   // A factorisation flop costs kFactorisationWeight of a solve flop (dense blocks against
   // memory-bound triangular solves: 1.7 against 4.0 ns on the Duncan study's level-2 grid,
@@ -172,17 +170,6 @@ struct EllipticGenerator::Factor {
   static constexpr double kFactorisationWeight = 0.43;
   double factor_cost = 0.0;   ///< weighted flops of the last numeric factorisation
   double solve_cost = 0.0;    ///< flops of the last solve (one right-hand side)
-  double spent = 0.0;         ///< flops of the calls' solves since the last factorisation
-  long calls_since = 0;       ///< generate calls since the last factorisation
-  double last_call = 0.0;     ///< flops of the last call's solves
-
-  /// At the start of a call with a factorisation kept from earlier calls: renew it when the
-  /// last call cost more than the mean per call since it was made, its own cost included
-  /// (from there on keeping it makes the mean grow; the flow's kept factorisation follows
-  /// the same rule).
-  bool renew_at_start() const {
-    return calls_since > 0 && last_call * static_cast<double>(calls_since) > factor_cost + spent;
-  }
   /// After a chord step that contracted the change only by `ratio` (from `change`, to
   /// `tolerance`): renew when the steps still needed at that ratio cost more than a
   /// factorisation (a step: two solves).
@@ -516,15 +503,14 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
   std::vector<double> values(col_.size()), rx(static_cast<std::size_t>(n)), ry(rx.size()), dx(rx.size()),
       dy(rx.size());
   AndersonMixing anderson(o.anderson_depth);
-  double call_cost = 0.0;
   for (int it = 1; it <= o.max_iterations; ++it) {
     assemble_linearised(control, xy, values, rx, ry);
     IterationRecord rec{it, 0.0, 0.0, false};
     F.analyse(n, row_ptr_, col_, values);
-    // A kept factorisation is renewed at a call's start when it no longer pays, and
-    // within the call where the chord stalls and the steps it still needs at that rate
-    // would cost more than a new one.
-    bool renew = F.numeric == nullptr || (it == 1 && F.renew_at_start());
+    // A kept factorisation is renewed where the chord stalls and the steps it still needs
+    // at that rate would cost more than a new one. (Not by the mean cost per call, as the
+    // flow's: where a call needs a second step, a new factorisation seldom saves it.)
+    bool renew = F.numeric == nullptr;
     if (!renew && chord_stalled(res.history, o.refactor_ratio)) {
       const std::size_t nh = res.history.size();
       renew = F.renew_stalled(res.history[nh - 1].max_change / res.history[nh - 2].max_change,
@@ -534,11 +520,9 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
       F.factorise(row_ptr_, col_, values);
       rec.refactorised = true;
       ++res.n_factorisations;
-      call_cost = 0.0;
     }
     F.solve(row_ptr_, col_, rx, dx);
     F.solve(row_ptr_, col_, ry, dy);
-    call_cost += 2.0 * F.solve_cost;
     for (int u = 0; u < n; ++u) {
       if (!std::isfinite(dx[u]) || !std::isfinite(dy[u]))
         throw NumericalError("grid generation diverged at iteration " + std::to_string(it) + " (non-finite update)");
@@ -575,9 +559,6 @@ GenerationResult EllipticGenerator::generate_picard_lu(const ControlSet& control
     log_line(o, rec, res.converged || it == o.max_iterations);
     if (res.converged) break;
   }
-  F.spent += call_cost;
-  F.last_call = call_cost;
-  ++F.calls_since;
   return res;
 }
 

@@ -81,8 +81,7 @@ struct GenerationOptions {
   /// PicardLu: the chord iteration keeps its LU factorisation (also across calls) and
   /// renews it where the last step contracted the change by less than this factor and the
   /// steps still needed at that contraction would cost more than a new factorisation
-  /// (UMFPACK's flop counts); at the start of a call, when the last call cost more than
-  /// the mean per call since the factorisation, its own cost included.
+  /// (UMFPACK's flop counts).
   double refactor_ratio = 0.7;
   /// NewtonKrylov: largest relative residual of a Newton step's linear solve.
   double newton_forcing = 0.1;

@@ -7,7 +7,8 @@
 // (the first factorisations, the first waves), then 10 timed steps, with the cases' settings
 // (regeneration to 1e-5 m, the 7-point filter every 5 steps). The second argument is the
 // Laplace method: 0 every stage factorised (LaplaceMethod::Factorise, the reference), 1
-// conjugate gradients preconditioned by a kept factorisation (KeptFactorCg, the default).
+// conjugate gradients preconditioned by a kept factorisation (KeptFactorCg, the default),
+// 2 conjugate gradients preconditioned by an algebraic multigrid V-cycle (AmgCg).
 // SEGWAVE_GRID_PREDICTION=d sets FlowSurfaceOptions::grid_prediction (0: the regeneration starts
 // from the last grid), SEGWAVE_PROJECTION=k the conjugate gradients' projection depth. Release build:
 //   build/release/bench/bench_hydrofoil --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
@@ -37,7 +38,9 @@ void step_cost(benchmark::State& state) {
   o.generation.tolerance = 1e-5;  // as the hydrofoil cases
   if (const char* e = std::getenv("SEGWAVE_GRID_PREDICTION")) o.grid_prediction = std::atoi(e);
   if (const char* e = std::getenv("SEGWAVE_PROJECTION")) o.laplace.projection_depth = std::atoi(e);
-  o.laplace.method = state.range(1) == 0 ? flow::LaplaceMethod::Factorise : flow::LaplaceMethod::KeptFactorCg;
+  const flow::LaplaceMethod methods[] = {flow::LaplaceMethod::Factorise, flow::LaplaceMethod::KeptFactorCg,
+                                         flow::LaplaceMethod::AmgCg};
+  o.laplace.method = methods[state.range(1)];
   FreeSurfaceParameters p;
   p.speed = speed_history(0.8, 0.0);
   p.filter_every = 5;
@@ -74,10 +77,13 @@ void step_cost(benchmark::State& state) {
   state.counters["factorisations_per_stage"] = static_cast<double>(c1.factorisations - c0.factorisations) / stages;
   state.counters["cg_iterations_per_stage"] = static_cast<double>(c1.iterations - c0.iterations) / stages;
   state.counters["factorise_ms_per_stage"] = 1e3 * (c1.factorise_seconds - c0.factorise_seconds) / stages;
+  state.counters["multigrid_setups_per_stage"] = static_cast<double>(c1.multigrid_setups - c0.multigrid_setups) / stages;
+  state.counters["cycles_per_stage"] = static_cast<double>(c1.cycles - c0.cycles) / stages;
+  state.counters["multigrid_ms_per_stage"] = 1e3 * (c1.multigrid_seconds - c0.multigrid_seconds) / stages;
   state.counters["linear_solve_ms_per_stage"] = 1e3 * (c1.solve_seconds - c0.solve_seconds) / stages;
 }
 
 }  // namespace
 
-BENCHMARK(step_cost)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(step_cost)->ArgsProduct({{0, 1, 2, 3}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_MAIN();

@@ -126,6 +126,19 @@ Errors polygon_mms(int N, int n) {
 
 double order(double coarse, double fine) { return std::log2(coarse / fine); }
 
+// The moving-grid comparisons' settings: `direct` factorises every matrix, `iterative`
+// uses `method` to 1e-10 (returned).
+flow::LaplaceSolveOptions reference_and(flow::LaplaceSolver& direct, flow::LaplaceSolver& iterative,
+                                        flow::LaplaceMethod method) {
+  flow::LaplaceSolveOptions o;
+  o.method = flow::LaplaceMethod::Factorise;
+  direct.set_solve_options(o);
+  o.method = method;
+  o.tolerance = 1e-10;
+  iterative.set_solve_options(o);
+  return o;
+}
+
 }  // namespace
 
 TEST(FlowLaplace, ManufacturedSolutionOnCurvedStretchedFourSegmentGridIsSecondOrder) {
@@ -234,12 +247,7 @@ TEST(FlowLaplace, KeptFactorisationCgMatchesTheDirectSolveOnMovingGrids) {
   const Annulus start = annulus(65);
   const grid::Linking& L = start.linking;
   flow::LaplaceSolver direct(L, annulus_conditions(L)), kept(L, annulus_conditions(L));
-  flow::LaplaceSolveOptions o;
-  o.method = flow::LaplaceMethod::Factorise;
-  direct.set_solve_options(o);
-  o.method = flow::LaplaceMethod::KeptFactorCg;
-  o.tolerance = 1e-10;
-  kept.set_solve_options(o);
+  const flow::LaplaceSolveOptions o = reference_and(direct, kept, flow::LaplaceMethod::KeptFactorCg);
   double worst = 0.0;
   for (int k = 0; k < grids; ++k) {
     const grid::Coordinates xy = annulus(65, 2e-3 * k).xy;
@@ -267,6 +275,66 @@ TEST(FlowLaplace, KeptFactorisationCgMatchesTheDirectSolveOnMovingGrids) {
   EXPECT_EQ(direct.solve_counts().factorisations, grids);
   EXPECT_LT(c.factorisations, grids);
   EXPECT_GT(c.iterations, 0);
+}
+
+// The same sequence of moved grids with the multigrid-preconditioned conjugate gradients,
+// for phi = 1 + 2x - 3y, which the bilinear cells represent exactly on any grid (so the direct solution is exact to round-off): Dirichlet on segments 1 and 3
+// and Neumann on 2 and 4, and Neumann everywhere (the constant fixed by phi = 0 at the
+// pinned point). Every grid's solution equals the direct one and the exact one to the
+// solver's tolerance; one hierarchy serves several grids (its coarse operators
+// recomputed), and no solve falls back to a factorisation.
+TEST(FlowLaplace, MultigridCgMatchesTheDirectAndTheExactSolveOnMovingGrids) {
+  constexpr int grids = 8;
+  const Annulus start = annulus(65);
+  const grid::Linking& L = start.linking;
+  auto linear = [](double x, double y) { return 1.0 + 2.0 * x - 3.0 * y; };
+  for (const bool pinned : {false, true}) {
+    const flow::BoundaryConditions sides = pinned ? flow::BoundaryConditions(L.n_segments()) : annulus_conditions(L);
+    flow::LaplaceSolver direct(L, sides), amg(L, sides);
+    ASSERT_EQ(amg.pinned_point() >= 0, pinned);
+    const flow::LaplaceSolveOptions o = reference_and(direct, amg, flow::LaplaceMethod::AmgCg);
+    double worst = 0.0;
+    for (int k = 0; k < grids; ++k) {
+      const grid::Coordinates xy = annulus(65, 2e-3 * k).xy;
+      direct.assemble(xy);
+      amg.assemble(xy);
+      const double shift = pinned ? linear(xy.x[0], xy.y[0]) : 0.0;
+      // Two right-hand sides: the linear potential and twice it.
+      std::vector<flow::LaplaceData> data(2);
+      for (int r = 0; r < 2; ++r) {
+        const double f = r + 1.0;
+        data[r].flux = [f](const flow::BoundaryEdge& e, double, double) { return f * (2.0 * e.nx - 3.0 * e.ny); };
+        data[r].dirichlet.resize(static_cast<std::size_t>(L.n_points()));
+        for (int g = 0; g < L.n_points(); ++g) data[r].dirichlet[g] = f * linear(xy.x[g], xy.y[g]);
+      }
+      const auto a = direct.solve(data), b = amg.solve(data);
+      for (int r = 0; r < 2; ++r) {
+        double diff = 0.0, exact_diff = 0.0, direct_exact = 0.0, scale = 0.0;
+        for (int g = 0; g < L.n_points(); ++g) {
+          const double exact = (r + 1.0) * (linear(xy.x[g], xy.y[g]) - shift);
+          diff = std::max(diff, std::abs(a[r][g] - b[r][g]));
+          exact_diff = std::max(exact_diff, std::abs(b[r][g] - exact));
+          direct_exact = std::max(direct_exact, std::abs(a[r][g] - exact));
+          scale = std::max(scale, std::abs(a[r][g]));
+        }
+        worst = std::max(worst, diff / scale);
+        EXPECT_LE(direct_exact, 1e-12 * scale) << "grid " << k << ", right-hand side " << r;
+        EXPECT_LE(diff, o.tolerance * scale) << "grid " << k << ", right-hand side " << r;
+        EXPECT_LE(exact_diff, o.tolerance * scale) << "grid " << k << ", right-hand side " << r;
+      }
+    }
+    const flow::LaplaceSolveCounts c = amg.solve_counts();
+    std::printf("multigrid CG (%s): %ld setups, %ld V-cycles, %ld CG iterations for %d grids; worst difference %.2e\n",
+                pinned ? "pinned point" : "Dirichlet sides", c.multigrid_setups, c.cycles, c.iterations, grids, worst);
+    EXPECT_GE(c.multigrid_setups, 1);
+    EXPECT_LT(c.multigrid_setups, grids);
+    EXPECT_EQ(c.factorisations, 0);
+    EXPECT_EQ(c.back_substitutions, 0);
+    EXPECT_EQ(c.solves, grids);
+    // A V-cycle per iteration and one per right-hand side for its first correction.
+    EXPECT_EQ(c.cycles, c.iterations + 2L * grids);
+    EXPECT_LT(c.iterations, 2L * grids * o.max_iterations);
+  }
 }
 
 TEST(FlowLaplace, CartesianCellsGiveTheNinePointStencil) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "segwave/coupling/flow_surface.hpp"
@@ -198,6 +199,65 @@ TEST(LiftingSurface, PredictedGridStartAgreesWithinTheToleranceInFewerIterations
   for (const double d : {phi_plain, phi_predicted}) EXPECT_LT(d, 1e-6 * phi_max);
   for (const double d : {gamma_plain, gamma_predicted}) EXPECT_LT(d, 1e-6 * std::abs(reference.s.circulation));
   EXPECT_LT(predicted.iterations_per_stage, 0.75 * plain.iterations_per_stage);
+}
+
+// The multigrid-preconditioned conjugate gradients against the direct solve on the coarse
+// Duncan grid after an impulsive start (waves, circulation, the wake cut's jumps, the
+// cases' regeneration tolerance): both solvers get the same state and stage at every
+// stage of a run (so the same grids). A stage's potential is phi_0 + J phi_1 (the flow at
+// J = 0 and the unit-jump flow, each solved to tolerance * its own max |phi|; |phi_1| <= 1
+// by the maximum principle, |phi_0| <= max |phi| + |J|), so the two potentials agree to
+// tolerance * (max |phi| + 2 |J|) + |dJ|, and the circulations to the tolerance.
+TEST(LiftingSurface, MultigridCgAgreesWithTheDirectSolveAtEveryStage) {
+  struct Lockstep : coupling::SurfaceSolver {
+    std::unique_ptr<FlowSurfaceSolver> direct, amg;
+    double tolerance = 0.0;
+    double phi = 0.0, phi_bound = 0.0, circulation = 0.0;  // worst difference over its bound; worst relative
+    coupling::SurfaceFlow solve(const FreeSurfaceState& state, const coupling::Stage& stage) override {
+      coupling::SurfaceFlow a = direct->solve(state, stage);
+      const coupling::SurfaceFlow b = amg->solve(state, stage);
+      const std::vector<double>&pa = direct->potential().phi, &pb = amg->potential().phi;
+      double d = 0.0, scale = 0.0;
+      for (std::size_t k = 0; k < pa.size(); ++k) d = std::max(d, std::abs(pa[k] - pb[k])), scale = std::max(scale, std::abs(pa[k]));
+      const double jump = std::abs(a.circulation), d_jump = std::abs(a.circulation - b.circulation);
+      phi = std::max(phi, d / scale);
+      phi_bound = std::max(phi_bound, d / (tolerance * (scale + 2.0 * jump) + d_jump));
+      if (a.circulation != 0.0) circulation = std::max(circulation, d_jump / jump);
+      return a;
+    }
+  };
+  const grid::GridSpec spec =
+      grid::read_deck(std::string(SEGWAVE_SOURCE_DIR) + "/cases/duncan1983/resolution/coarse.inp").spec;
+  Lockstep both;
+  FlowSurfaceOptions o = hydrofoil_options();
+  o.generation.tolerance = 1e-5;
+  o.laplace.method = flow::LaplaceMethod::Factorise;
+  both.direct = std::make_unique<FlowSurfaceSolver>(spec, o);
+  o.laplace.method = flow::LaplaceMethod::AmgCg;
+  both.amg = std::make_unique<FlowSurfaceSolver>(spec, o);
+  both.tolerance = o.laplace.tolerance;
+  coupling::FreeSurfaceParameters p;
+  p.speed = coupling::speed_history(U, 0.0);
+  p.beaches = {{2.5, 4.0, 4.0}, {-1.0, -2.0, 3.0}};
+  coupling::FreeSurfaceIntegrator rk(both, p);
+  FreeSurfaceState s = still(*both.direct);
+  const double dt = coupling::stable_time_step(s.x, p.gravity, U, 0.5);
+  for (int n = 0; n < 20; ++n) rk.step(s, dt);
+  const flow::LaplaceSolveCounts c = both.amg->laplace().solve_counts();
+  const long stages = both.amg->timing().stages;
+  std::printf("multigrid CG against direct over %ld stages: phi %.2e of max |phi| (%.2f of its bound), circulation "
+              "%.2e relative; %ld setups, %.2f CG iterations per stage\n",
+              stages, both.phi, both.phi_bound, both.circulation, c.multigrid_setups,
+              static_cast<double>(c.iterations) / static_cast<double>(stages));
+  EXPECT_EQ(stages, 80);
+  EXPECT_GT(*std::max_element(s.eta.begin(), s.eta.end()), 1e-3);  // waves were made
+  EXPECT_GT(std::abs(s.circulation), 0.0);
+  EXPECT_LE(both.phi_bound, 1.0);
+  EXPECT_LE(both.circulation, o.laplace.tolerance);
+  EXPECT_GE(c.multigrid_setups, 1);
+  EXPECT_LT(c.multigrid_setups, stages / 4);
+  EXPECT_EQ(c.factorisations, 0);  // no solve fell back to the direct one
+  EXPECT_EQ(c.solves, stages);
 }
 
 }  // namespace

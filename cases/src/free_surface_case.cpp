@@ -114,8 +114,10 @@ void read_free_surface_table(TomlTable& ft, FreeSurfaceCase& c) {
     ft.problem("filter_points", "the smoothing filter has 5 or 7 points");
   ft.read("max_slope", p.max_slope, Bounds::left_open(0, 100));
   std::string laplace = "kept_factor";
-  ft.read("laplace_solver", laplace, {"kept_factor", "direct"});
-  c.flow.laplace.method = laplace == "direct" ? flow::LaplaceMethod::Factorise : flow::LaplaceMethod::KeptFactorCg;
+  ft.read("laplace_solver", laplace, {"kept_factor", "amg", "direct"});
+  c.flow.laplace.method = laplace == "direct" ? flow::LaplaceMethod::Factorise
+                          : laplace == "amg"  ? flow::LaplaceMethod::AmgCg
+                                              : flow::LaplaceMethod::KeptFactorCg;
 }
 
 void read_beach(TomlTable& b, FreeSurfaceCase& c) {

@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "kept_cholesky.hpp"
+#include "kept_preconditioner.hpp"
 #include "segwave/core/error.hpp"
 
 namespace segwave::flow {
@@ -312,7 +312,7 @@ LaplaceSolver::LaplaceSolver(const Linking& linking, BoundaryConditions conditio
   }
   coupling_val_.assign(coupling_row_.size(), 0.0);
   // Symbolic analysis (fill-reducing ordering) once per topology.
-  spd_ = std::make_unique<detail::KeptCholesky>(n_unknowns_, col_ptr, row_index);
+  spd_ = std::make_unique<detail::KeptPreconditioner>(n_unknowns_, col_ptr, row_index);
 }
 
 long LaplaceSolver::n_nonzeros() const { return spd_->n_nonzeros(); }
@@ -382,7 +382,7 @@ void LaplaceSolver::forget_kept_factorisation() { spd_->forget(); }
 
 void LaplaceSolver::assemble(const Coordinates& xy) {
   assemble_matrix(xy);
-  spd_->matrix_changed(solve_options_.method == LaplaceMethod::KeptFactorCg);
+  spd_->matrix_changed(solve_options_.method);
 }
 
 void LaplaceSolver::set_solve_options(const LaplaceSolveOptions& options) {
@@ -393,8 +393,18 @@ void LaplaceSolver::set_solve_options(const LaplaceSolveOptions& options) {
 }
 
 LaplaceSolveCounts LaplaceSolver::solve_counts() const {
-  const detail::KeptCholeskyCounts& c = spd_->counts();
-  return {c.factorisations, c.solves, c.iterations, c.back_substitutions, c.factorise_seconds, c.solve_seconds};
+  const detail::KeptPreconditionerCounts& c = spd_->counts();
+  LaplaceSolveCounts out;
+  out.factorisations = c.factorisations;
+  out.solves = c.solves;
+  out.iterations = c.iterations;
+  out.back_substitutions = c.back_substitutions;
+  out.multigrid_setups = c.multigrid_setups;
+  out.cycles = c.cycles;
+  out.factorise_seconds = c.factorise_seconds;
+  out.multigrid_seconds = c.multigrid_seconds;
+  out.solve_seconds = c.solve_seconds;
+  return out;
 }
 
 std::vector<std::vector<double>> LaplaceSolver::solve(const std::vector<LaplaceData>& data) const {
@@ -475,7 +485,7 @@ std::vector<std::vector<double>> LaplaceSolver::solve(const std::vector<LaplaceD
     }
   }
   std::vector<double> xx(nu * nrhs, 0.0);
-  const detail::KeptCholeskyOptions ko{solve_options_.tolerance, solve_options_.max_iterations, solve_options_.projection_depth};
+  const detail::KeptPreconditionerOptions ko{solve_options_.tolerance, solve_options_.max_iterations, solve_options_.projection_depth};
   spd_->solve(static_cast<int>(nrhs), rhs.data(), xx.data(), ko);
   for (double x : xx)
     if (!std::isfinite(x)) throw NumericalError("flow: non-finite potential");

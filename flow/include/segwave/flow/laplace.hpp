@@ -10,7 +10,8 @@
 ///    eliminated (static condensation), so the polygon couples only its N grid points.
 /// The matrix is symmetric positive (semi-)definite: CHOLMOD, symbolic analysis once per
 /// topology (constructor), numeric factorisation per geometry (assemble()), any number of
-/// right-hand sides per factorisation (solve()).
+/// right-hand sides per factorisation (solve()); or conjugate gradients preconditioned by
+/// an earlier factorisation or by algebraic multigrid (LaplaceMethod).
 ///
 /// Boundary conditions by fixed side (flow::BoundaryConditions, the fixed sides as the
 /// linking knows them): Neumann (outward normal derivative g, integrated along the side's
@@ -39,7 +40,7 @@
 namespace segwave::flow {
 
 namespace detail {
-class KeptCholesky;
+class KeptPreconditioner;
 }
 
 /// A boundary edge: an edge of exactly one element, on a fixed side.
@@ -74,17 +75,25 @@ enum class LaplaceMethod {
   /// last solve cost more flops than the mean per solve since it was made, its own
   /// flops included. A solve right after a factorisation is one back-substitution.
   KeptFactorCg,
+  /// Conjugate gradients on the assembled matrix, preconditioned by one V-cycle of a
+  /// Ruge-Stueben algebraic multigrid hierarchy (grid::AmgHierarchy: forward Gauss-Seidel
+  /// before, backward after the coarse correction, so a symmetric preconditioner) set up
+  /// on an earlier matrix; each assembly recomputes its coarse operators (Galerkin, on the
+  /// kept interpolation), and a new setup is made by KeptFactorCg's rule (the setup's
+  /// cost in place of the factorisation's). The same initial guesses, convergence test
+  /// and direct fallback as KeptFactorCg.
+  AmgCg,
 };
 
 struct LaplaceSolveOptions {
   LaplaceMethod method = LaplaceMethod::KeptFactorCg;
-  /// KeptFactorCg: converged when the preconditioned correction (an estimate of the
+  /// KeptFactorCg, AmgCg: converged when the preconditioned correction (an estimate of the
   /// error of the unknowns) is below tolerance * max |phi| in every right-hand side; the
   /// correction is then added.
   double tolerance = 1e-12;
-  /// KeptFactorCg: beyond this, the matrix is factorised and solved directly.
+  /// KeptFactorCg, AmgCg: beyond this, the matrix is factorised and solved directly.
   int max_iterations = 30;
-  /// KeptFactorCg: the initial guess of a right-hand side is the energy-norm best
+  /// KeptFactorCg, AmgCg: the initial guess of a right-hand side is the energy-norm best
   /// combination of its last projection_depth solutions (0: from zero).
   int projection_depth = 8;
 };
@@ -95,7 +104,10 @@ struct LaplaceSolveCounts {
   long solves = 0;              ///< calls of solve() (any number of right-hand sides)
   long iterations = 0;          ///< conjugate-gradient iterations, summed over right-hand sides
   long back_substitutions = 0;  ///< per right-hand side
+  long multigrid_setups = 0;    ///< AmgCg: hierarchies set up
+  long cycles = 0;              ///< AmgCg: V-cycles, per right-hand side
   double factorise_seconds = 0.0;
+  double multigrid_seconds = 0.0;  ///< AmgCg: setups and coarse-operator updates inside assemble() (wall)
   double solve_seconds = 0.0;   ///< the linear solves inside solve() (wall)
 };
 
@@ -112,7 +124,8 @@ class LaplaceSolver {
 
   /// Assembles the matrix for a geometry (element fluxes, boundary edges) and factorises it
   /// numerically (the symbolic analysis is reused) -- under KeptFactorCg only when the
-  /// kept factorisation of an earlier matrix no longer pays (LaplaceMethod). Throws
+  /// kept factorisation of an earlier matrix no longer pays, under AmgCg not at all (the
+  /// multigrid follows the matrix instead; LaplaceMethod). Throws
   /// NumericalError on a folded cell or a failed factorisation.
   void assemble(const grid::Coordinates& xy);
   /// Only the assembly (for benchmarks); factorise() then completes assemble().
@@ -120,14 +133,15 @@ class LaplaceSolver {
   /// Numeric factorisation of the assembled matrix.
   void factorise();
   void set_solve_options(const LaplaceSolveOptions& options);
-  /// KeptFactorCg: the next assemble() factorises and the earlier solutions kept for
-  /// initial guesses are forgotten, as in a new solver (called where a checkpoint is written).
+  /// KeptFactorCg: the next assemble() factorises (AmgCg: sets up a new hierarchy) and the
+  /// earlier solutions kept for initial guesses are forgotten, as in a new solver (called
+  /// where a checkpoint is written).
   void forget_kept_factorisation();
   const LaplaceSolveOptions& solve_options() const { return solve_options_; }
   LaplaceSolveCounts solve_counts() const;
 
   /// phi at every global point (A-side values at cut points) for each data set, all with
-  /// one factorisation (KeptFactorCg: the unknowns to its tolerance; the guesses it keeps
+  /// one factorisation (KeptFactorCg, AmgCg: the unknowns to its tolerance; the guesses it keeps
   /// change the result only within that tolerance).
   std::vector<std::vector<double>> solve(const std::vector<LaplaceData>& data) const;
   std::vector<double> solve(const LaplaceData& data) const { return solve(std::vector<LaplaceData>{data})[0]; }
@@ -190,7 +204,7 @@ class LaplaceSolver {
   std::vector<int> edge_element_;
   grid::Coordinates xy_;  ///< geometry of the last assembly (for loads)
   LaplaceSolveOptions solve_options_;
-  std::unique_ptr<detail::KeptCholesky> spd_;
+  std::unique_ptr<detail::KeptPreconditioner> spd_;
 };
 
 }  // namespace segwave::flow

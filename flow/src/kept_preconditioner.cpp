@@ -1,4 +1,4 @@
-#include "kept_cholesky.hpp"
+#include "kept_preconditioner.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +12,12 @@
 namespace segwave::flow::detail {
 namespace {
 constexpr double kFactorisationWeight = 2.5;
+// A multigrid setup's time in units of one V-cycle's (docs/benchmarks.md).
+constexpr double kSetupCycles = 20.0;
+// Strength of connection of the flow's multigrid: on the Duncan grids 0.7 needs the
+// fewest iterations and the least work per cycle (operator complexity 2.2 against 2.9-3.2
+// at the usual 0.25; docs/benchmarks.md).
+constexpr double kFlowStrength = 0.7;
 
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -28,7 +34,7 @@ double dot(const double* a, const double* b, int n) {
 }
 }  // namespace
 
-KeptCholesky::KeptCholesky(int n, const std::vector<int>& col_ptr, const std::vector<int>& row_index)
+KeptPreconditioner::KeptPreconditioner(int n, const std::vector<int>& col_ptr, const std::vector<int>& row_index)
     : n_(n), nnz_(col_ptr.back()) {
   cholmod_start(&common_);
   a_ = cholmod_allocate_sparse(static_cast<std::size_t>(n), static_cast<std::size_t>(n), static_cast<std::size_t>(nnz_),
@@ -49,9 +55,29 @@ KeptCholesky::KeptCholesky(int n, const std::vector<int>& col_ptr, const std::ve
   factor_cost_ = kFactorisationWeight * common_.fl;
   b_ = cholmod_allocate_dense(static_cast<std::size_t>(n), 2, static_cast<std::size_t>(n), CHOLMOD_REAL, &common_);
   SEGWAVE_REQUIRE(b_, "flow: CHOLMOD could not allocate the right-hand sides");
+  // Both triangles in compressed rows for the multigrid: (r, c) of the lower triangle is
+  // in row r and, off the diagonal, (c, r) in row c.
+  csr_.n = n;
+  csr_.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int c = 0; c < n; ++c)
+    for (int k = col_ptr[c]; k < col_ptr[c + 1]; ++k) {
+      ++csr_.row_ptr[row_index[k] + 1];
+      if (row_index[k] != c) ++csr_.row_ptr[c + 1];
+    }
+  for (int i = 0; i < n; ++i) csr_.row_ptr[i + 1] += csr_.row_ptr[i];
+  csr_.col.resize(static_cast<std::size_t>(csr_.row_ptr.back()));
+  csr_.value.assign(csr_.col.size(), 0.0);
+  csr_source_.resize(csr_.col.size());
+  std::vector<int> next(csr_.row_ptr.begin(), csr_.row_ptr.end() - 1);
+  for (int c = 0; c < n; ++c)
+    for (int k = col_ptr[c]; k < col_ptr[c + 1]; ++k) {
+      const int r = row_index[k];
+      csr_.col[next[r]] = c, csr_source_[next[r]++] = k;
+      if (r != c) csr_.col[next[c]] = r, csr_source_[next[c]++] = k;
+    }
 }
 
-KeptCholesky::~KeptCholesky() {
+KeptPreconditioner::~KeptPreconditioner() {
   cholmod_free_dense(&b_, &common_);
   cholmod_free_dense(&x_, &common_);
   cholmod_free_dense(&y_, &common_);
@@ -61,7 +87,7 @@ KeptCholesky::~KeptCholesky() {
   cholmod_finish(&common_);
 }
 
-void KeptCholesky::factorise() {
+void KeptPreconditioner::factorise() {
   const double t0 = now_seconds();
   cholmod_factorize(a_, l_, &common_);
   if (common_.status != CHOLMOD_OK || l_->minor < l_->n) {
@@ -77,22 +103,65 @@ void KeptCholesky::factorise() {
   counts_.factorise_seconds += now_seconds() - t0;
 }
 
-void KeptCholesky::forget() {
+void KeptPreconditioner::forget() {
   history_.clear();
   last_cost_ = 0.0;
   forgotten_ = true;
 }
 
-void KeptCholesky::matrix_changed(bool keep) {
+void KeptPreconditioner::matrix_changed(LaplaceMethod method) {
   current_ = false;
-  // Renew when the last solve cost more than the mean since the factorisation (its own
-  // flops included): from there on, keeping it makes the mean cost per solve grow.
-  if (!keep || counts_.factorisations == 0 || forgotten_ ||
-      (solves_since_ > 0 && last_cost_ * static_cast<double>(solves_since_) > factor_cost_ + spent_))
-    factorise();
+  const bool changed = (method == LaplaceMethod::AmgCg) != (method_ == LaplaceMethod::AmgCg);
+  method_ = method;
+  // Renew when the last solve cost more than the mean since the factorisation or setup
+  // (its own cost included): from there on, keeping it makes the mean cost per solve grow.
+  const bool grown = solves_since_ > 0 && last_cost_ * static_cast<double>(solves_since_) >
+                                              (method == LaplaceMethod::AmgCg ? setup_cost_ : factor_cost_) + spent_;
+  if (method == LaplaceMethod::AmgCg) {
+    const double t0 = now_seconds();
+    const double* ax = values();
+    for (std::size_t k = 0; k < csr_source_.size(); ++k) csr_.value[k] = ax[csr_source_[k]];
+    if (changed || amg_.empty() || forgotten_ || renew_multigrid_ || grown) {
+      setup_multigrid();
+    } else {
+      amg_.update_values(csr_.value);
+    }
+    counts_.multigrid_seconds += now_seconds() - t0;
+    return;
+  }
+  if (method == LaplaceMethod::Factorise || changed || counts_.factorisations == 0 || forgotten_ || grown) factorise();
 }
 
-void KeptCholesky::back_substitute(int ncols, const double* r, double* z) {
+void KeptPreconditioner::setup_multigrid() {
+  grid::AmgOptions ao;
+  ao.strength = kFlowStrength;
+  amg_.setup(csr_, ao);
+  // One V-cycle: per level (A_l's nonzeros summed by the operator complexity) a
+  // Gauss-Seidel sweep before and after and a residual, two flops per nonzero each, and
+  // the restriction and interpolation, about as much again.
+  cycle_cost_ = 8.0 * amg_.operator_complexity() * static_cast<double>(csr_.n_nonzeros());
+  setup_cost_ = kSetupCycles * cycle_cost_;
+  renew_multigrid_ = false;
+  forgotten_ = false;
+  spent_ = 0.0;
+  solves_since_ = 0;
+  ++counts_.multigrid_setups;
+}
+
+void KeptPreconditioner::precondition(int ncols, const double* r, double* z) {
+  if (method_ != LaplaceMethod::AmgCg || current_) {
+    back_substitute(ncols, r, z);
+    return;
+  }
+  const std::size_t n = static_cast<std::size_t>(n_);
+  std::fill(z, z + n * static_cast<std::size_t>(ncols), 0.0);
+  int c = 0;
+  for (; c + 1 < ncols; c += 2) amg_.vcycle(r + c * n, r + (c + 1) * n, z + c * n, z + (c + 1) * n);
+  if (c < ncols) amg_.vcycle(r + c * n, z + c * n);
+  counts_.cycles += ncols;
+}
+
+void KeptPreconditioner::back_substitute(int ncols, const double* r, double* z) {
   if (b_->nzmax < static_cast<std::size_t>(n_) * static_cast<std::size_t>(ncols)) {
     cholmod_free_dense(&b_, &common_);
     b_ = cholmod_allocate_dense(static_cast<std::size_t>(n_), static_cast<std::size_t>(ncols),
@@ -108,7 +177,7 @@ void KeptCholesky::back_substitute(int ncols, const double* r, double* z) {
   counts_.back_substitutions += ncols;
 }
 
-void KeptCholesky::multiply(int ncols, const double* x, double* y) const {
+void KeptPreconditioner::multiply(int ncols, const double* x, double* y) const {
   const int* p = static_cast<const int*>(a_->p);
   const int* ri = static_cast<const int*>(a_->i);
   const double* ax = static_cast<const double*>(a_->x);
@@ -131,12 +200,12 @@ void KeptCholesky::multiply(int ncols, const double* x, double* y) const {
   }
 }
 
-void KeptCholesky::direct(int nrhs, const double* b, double* x) {
+void KeptPreconditioner::direct(int nrhs, const double* b, double* x) {
   back_substitute(nrhs, b, x);
   last_cost_ = 4.0 * common_.lnz * nrhs;
 }
 
-void KeptCholesky::project(int column, const double* b, double* x, double* r) {
+void KeptPreconditioner::project(int column, const double* b, double* x, double* r) {
   const std::size_t n = static_cast<std::size_t>(n_);
   const auto& h = history_[column];
   const int k = static_cast<int>(h.size());
@@ -165,7 +234,7 @@ void KeptCholesky::project(int column, const double* b, double* x, double* r) {
   for (std::size_t q = 0; q < n; ++q) r[q] = b[q] - r[q];
 }
 
-void KeptCholesky::remember(int nrhs, const double* b, const double* x, int depth) {
+void KeptPreconditioner::remember(int nrhs, const double* b, const double* x, int depth) {
   const std::size_t n = static_cast<std::size_t>(n_);
   if (static_cast<int>(history_.size()) < nrhs) history_.resize(static_cast<std::size_t>(nrhs));
   for (int c = 0; c < nrhs; ++c) {
@@ -188,14 +257,15 @@ void KeptCholesky::remember(int nrhs, const double* b, const double* x, int dept
   }
 }
 
-void KeptCholesky::solve(int nrhs, const double* b, double* x, const KeptCholeskyOptions& o) {
+void KeptPreconditioner::solve(int nrhs, const double* b, double* x, const KeptPreconditionerOptions& o) {
   const double t0 = now_seconds();
   ++counts_.solves;
   const std::size_t n = static_cast<std::size_t>(n_);
   if (current_) {
     direct(nrhs, b, x);
   } else {
-    const double back_cost = 4.0 * common_.lnz, multiply_cost = 4.0 * static_cast<double>(nnz_);
+    const double back_cost = method_ == LaplaceMethod::AmgCg ? cycle_cost_ : 4.0 * common_.lnz;
+    const double multiply_cost = 4.0 * static_cast<double>(nnz_);
     double cost = 0.0;
     r_.resize(n * nrhs), z_.resize(n * nrhs), p_.resize(n * nrhs), q_.resize(n * nrhs);
     for (int c = 0; c < nrhs; ++c) {
@@ -204,7 +274,7 @@ void KeptCholesky::solve(int nrhs, const double* b, double* x, const KeptCholesk
       project(c, b + c * n, x + c * n, r_.data() + c * n);
       cost += multiply_cost + 3.0 * k * static_cast<double>(n);
     }
-    back_substitute(nrhs, r_.data(), z_.data());
+    precondition(nrhs, r_.data(), z_.data());
     cost += nrhs * back_cost;
     // Active columns are packed at the front of r_, z_, p_, q_; column[a] is the
     // right-hand side of packed column a.
@@ -252,7 +322,7 @@ void KeptCholesky::solve(int nrhs, const double* b, double* x, const KeptCholesk
           rc[k] -= alpha * qc[k];
         }
       }
-      back_substitute(active, r_.data(), z_.data());
+      precondition(active, r_.data(), z_.data());
       counts_.iterations += active;
       cost += active * (back_cost + multiply_cost);
       for (int a = 0; a < active; ++a) {
@@ -265,7 +335,8 @@ void KeptCholesky::solve(int nrhs, const double* b, double* x, const KeptCholesk
       }
       retire_converged();
     }
-    if (active > 0) {  // the kept factorisation no longer serves: renew it, solve directly
+    if (active > 0) {  // the preconditioner no longer serves: renew it, solve directly
+      renew_multigrid_ = method_ == LaplaceMethod::AmgCg;
       factorise();
       for (int a = 0; a < active; ++a) direct(1, b + column[a] * n, x + column[a] * n);
       cost = last_cost_ * active;

@@ -136,6 +136,7 @@ std::vector<BadInput> rows() {
       run("fs_output_every_64_bit", "free_surface/output_every_64_bit.toml", {"{in}:8: free_surface.output_every = 4294967297: must be in [1, 2147483647]"}),
       run("fs_amplitude_nan", "free_surface/amplitude_nan.toml", {"{in}:7: free_surface.amplitude = nan: must be a finite number in [-1000, 1000]"}),
       run("fs_filter_points_6", "free_surface/filter_points_6.toml", {"{in}:8: free_surface.filter_points = 6: the smoothing filter has 5 or 7 points"}),
+      run("fs_laplace_solver_unknown", "free_surface/laplace_solver_unknown.toml", {"{in}:8: free_surface.laplace_solver = \"multigrid\": must be one of \"kept_factor\", \"amg\", \"direct\""}),
       run("fs_too_many_steps", "free_surface/too_many_steps.toml", {"{in}: free_surface.end_time = 1e+06 s with dt = 1e-06 s is 1e+12 steps (at most 1e+09"}),
       run("fs_grid_typo", "free_surface/grid_typo.toml", {"{in}:4: grid.tolerence = 1e-9: unknown key (allowed in [grid]: input, roles, surface, body, wake"}),
       run("fs_grid_missing", "free_surface/grid_missing.toml", {"{in}:2: grid.input = \"no_such_grid.toml\": {data}/free_surface/no_such_grid.toml: cannot read the TOML file: No such file or directory"}),

@@ -10,7 +10,9 @@
 // conjugate gradients preconditioned by a kept factorisation (KeptFactorCg, the default),
 // 2 conjugate gradients preconditioned by an algebraic multigrid V-cycle (AmgCg).
 // SEGWAVE_GRID_PREDICTION=d sets FlowSurfaceOptions::grid_prediction (0: the regeneration starts
-// from the last grid), SEGWAVE_PROJECTION=k the conjugate gradients' projection depth. Release build:
+// from the last grid), SEGWAVE_PROJECTION=k the conjugate gradients' projection depth,
+// SEGWAVE_GRID_SOLVER=newton the regeneration by Newton-Krylov (AMG-preconditioned FGMRES,
+// grid::SolverKind::NewtonKrylov) instead of the chord iteration on a kept LU. Release build:
 //   build/release/bench/bench_hydrofoil --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -38,6 +40,8 @@ void step_cost(benchmark::State& state) {
   o.generation.tolerance = 1e-5;  // as the hydrofoil cases
   if (const char* e = std::getenv("SEGWAVE_GRID_PREDICTION")) o.grid_prediction = std::atoi(e);
   if (const char* e = std::getenv("SEGWAVE_PROJECTION")) o.laplace.projection_depth = std::atoi(e);
+  if (const char* e = std::getenv("SEGWAVE_GRID_SOLVER"); e && std::string(e) == "newton")
+    o.generation.solver = grid::SolverKind::NewtonKrylov;
   const flow::LaplaceMethod methods[] = {flow::LaplaceMethod::Factorise, flow::LaplaceMethod::KeptFactorCg,
                                          flow::LaplaceMethod::AmgCg};
   o.laplace.method = methods[state.range(1)];

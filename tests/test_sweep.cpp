@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -145,6 +147,24 @@ TEST(Sweep, BadSweepFilesAreRefusedWholeAndWriteNothing) {
                                "plot[1].file = \"cl.svg\": a PNG file name", "plot[1].x = \"body.speed\": not a swept key (swept: body.alpha_deg, stream.speed, stream..speed)",
                                "plot[1].log_y = [\"cd\"]: \"cd\" is not one of y"})
     EXPECT_NE(err.find(expected), std::string::npos) << expected << "\n" << err;
+}
+
+// Under a launcher without the MPI module: a message naming the module and where it was
+// looked for, exit 1, nothing written (the launcher's environment stands for mpirun here).
+TEST(Sweep, MissingMpiModuleIsAnErrorNotAnAbort) {
+  const fs::path dir = fresh_dir("no_module");
+  const fs::path file = write_sweep(dir);
+  const fs::path missing = dir / "nowhere" / "libsegwave_mpi.so";
+  const std::string command = "OMPI_COMM_WORLD_SIZE=1 SEGWAVE_MPI_MODULE=" + missing.string() + " " + SEGWAVE_PROGRAM +
+                              " sweep " + file.string() + " --out " + (dir / "out").string() + " > " +
+                              (dir / "log.txt").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << text_of(dir / "log.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 1) << text_of(dir / "log.txt");
+  const std::string log = text_of(dir / "log.txt");
+  EXPECT_NE(log.find("cannot load the MPI module libsegwave_mpi.so"), std::string::npos) << log;
+  EXPECT_NE(log.find(missing.string() + ": no such file"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 // The table of cases/<name>/cut_down.toml swept two at a time (empty if the sweep failed).

@@ -4,7 +4,6 @@
 #include "sweep_command.hpp"
 
 #include <fcntl.h>
-#include <mpi.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,6 +24,7 @@
 #include "segwave/core/atomic_file.hpp"
 #include "segwave/core/error.hpp"
 #include "segwave/postprocess/plot.hpp"
+#include "sweep_ranks.hpp"
 #include "toml_input.hpp"
 
 extern char** environ;
@@ -260,27 +260,10 @@ bool launched_by_mpi() {
 }
 
 // The rows of every rank at rank 0 (the others get an empty array).
-json gather_rows(const json& mine, int rank, int ranks) {
-  const std::string text = mine.dump();
-  int length = static_cast<int>(text.size());
-  std::vector<int> lengths(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
-  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::string all;
-  if (rank == 0) {
-    int total = 0;
-    for (int r = 0; r < ranks; ++r) {
-      offsets[static_cast<std::size_t>(r)] = total;
-      total += lengths[static_cast<std::size_t>(r)];
-    }
-    all.resize(static_cast<std::size_t>(total));
-  }
-  MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+json gather_rows(const json& mine, SweepRanks& ranks) {
   json rows = json::array();
-  if (rank == 0)
-    for (int r = 0; r < ranks; ++r)
-      for (json& row : json::parse(all.substr(static_cast<std::size_t>(offsets[static_cast<std::size_t>(r)]),
-                                              static_cast<std::size_t>(lengths[static_cast<std::size_t>(r)]))))
-        rows.push_back(std::move(row));
+  for (const std::string& part : ranks.gather(mine.dump()))
+    for (json& row : json::parse(part)) rows.push_back(std::move(row));
   return rows;
 }
 
@@ -296,28 +279,25 @@ int run_sweep(const SweepOptions& opt, std::ostream& out, std::ostream& err) {
     make_plots(plan, opt.out, out);
     return 0;
   }
-  MPI_Init(nullptr, nullptr);
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const std::unique_ptr<SweepRanks> ranks = open_sweep_ranks();  // MPI_Init; MPI_Finalize when it goes
+  const int rank = ranks->rank();
   try {
     if (rank == 0)
-      out << "sweep: " << plan.points.size() << " points of " << plan.base.string() << " over " << ranks
+      out << "sweep: " << plan.points.size() << " points of " << plan.base.string() << " over " << ranks->size()
           << " MPI ranks, " << opt.jobs << " at a time on each\n";
     fs::create_directories(opt.out);
     std::ostringstream log;
-    json mine = run_points(plan, opt, rank, ranks, log);
+    json mine = run_points(plan, opt, rank, ranks->size(), log);
     out << log.str();
-    json rows = gather_rows(mine, rank, ranks);
+    json rows = gather_rows(mine, *ranks);
     if (rank == 0) {
       write_table(plan, opt.out, std::move(rows), out);
       make_plots(plan, opt.out, out);
     }
   } catch (const std::exception& e) {
     err << "segwave sweep (rank " << rank << "): error: " << e.what() << "\n";
-    MPI_Abort(MPI_COMM_WORLD, 1);
+    ranks->abort(1);
   }
-  MPI_Finalize();
   return 0;
 }
 

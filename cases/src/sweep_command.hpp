@@ -12,7 +12,8 @@
 ///
 /// Under MPI (`mpirun -n K segwave sweep ...`, detected from the launcher's environment),
 /// rank r runs the points k with k mod K = r, N at a time, and rank 0 gathers the rows
-/// (MPI_Gatherv) and writes the table; without a launcher the sweep runs alone.
+/// (MPI_Gatherv) and writes the table; without a launcher the sweep runs alone. The MPI calls
+/// are in a module loaded only under a launcher (sweep_ranks.hpp).
 ///
 /// [[plot]] tables make pictures of the table once it is written (postprocess/scripts/
 /// plot_sweep.py through postprocess::run_plot_script; skipped with a message without

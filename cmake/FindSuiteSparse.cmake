@@ -1,5 +1,7 @@
 # FindSuiteSparse: Debian's SuiteSparse 5.x ships no CMake package, so locate the
-# components we use and expose them as imported targets SuiteSparse::<COMPONENT>.
+# components we use and expose them as imported targets SuiteSparse::<COMPONENT>, and their
+# sonames as SuiteSparse_<COMPONENT>_SONAME (the file a program loads with dlopen, e.g.
+# libumfpack.so.5; the library's file name where objdump cannot tell).
 include(FindPackageHandleStandardArgs)
 find_path(SuiteSparse_INCLUDE_DIR NAMES umfpack.h cholmod.h PATH_SUFFIXES suitesparse)
 find_library(SuiteSparse_CONFIG_LIBRARY NAMES suitesparseconfig)
@@ -14,6 +16,16 @@ foreach(_comp IN LISTS SuiteSparse_FIND_COMPONENTS)
       IMPORTED_LOCATION ${SuiteSparse_${_comp}_LIBRARY}
       INTERFACE_INCLUDE_DIRECTORIES ${SuiteSparse_INCLUDE_DIR}
       INTERFACE_LINK_LIBRARIES ${SuiteSparse_CONFIG_LIBRARY})
+  endif()
+  if(SuiteSparse_${_comp}_LIBRARY AND NOT SuiteSparse_${_comp}_SONAME)
+    get_filename_component(_soname ${SuiteSparse_${_comp}_LIBRARY} NAME)
+    if(CMAKE_OBJDUMP)
+      execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${SuiteSparse_${_comp}_LIBRARY} OUTPUT_VARIABLE _dump ERROR_QUIET)
+      if(_dump MATCHES "SONAME +([^ \n]+)")
+        set(_soname ${CMAKE_MATCH_1})
+      endif()
+    endif()
+    set(SuiteSparse_${_comp}_SONAME ${_soname} CACHE STRING "soname of SuiteSparse's ${_lib}")
   endif()
   set(SuiteSparse_${_comp}_FOUND TRUE)
 endforeach()

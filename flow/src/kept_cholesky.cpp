@@ -8,10 +8,44 @@
 #include <Eigen/Dense>
 
 #include "segwave/core/error.hpp"
+#include "segwave/core/shared_library.hpp"
 
 namespace segwave::flow::detail {
 namespace {
 constexpr double kFactorisationWeight = 2.5;
+
+// CHOLMOD's functions, from the library loaded when the first flow system is set up
+// (SharedLibrary): a process that solves no flow (segwave grid) never loads CHOLMOD and its
+// BLAS and LAPACK.
+struct Cholmod {
+  decltype(&cholmod_start) start;
+  decltype(&cholmod_finish) finish;
+  decltype(&cholmod_allocate_sparse) allocate_sparse;
+  decltype(&cholmod_free_sparse) free_sparse;
+  decltype(&cholmod_allocate_dense) allocate_dense;
+  decltype(&cholmod_free_dense) free_dense;
+  decltype(&cholmod_analyze) analyze;
+  decltype(&cholmod_factorize) factorize;
+  decltype(&cholmod_free_factor) free_factor;
+  decltype(&cholmod_solve2) solve2;
+};
+
+const Cholmod& cholmod() {
+  static const Cholmod api = [] {
+    const SharedLibrary lib(SEGWAVE_CHOLMOD_LIBRARY, "the flow solver's Cholesky factorisation (CHOLMOD)");
+    return Cholmod{SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_start),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_finish),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_allocate_sparse),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_free_sparse),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_allocate_dense),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_free_dense),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_analyze),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_factorize),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_free_factor),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, cholmod_solve2)};
+  }();
+  return api;
+}
 
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -30,8 +64,8 @@ double dot(const double* a, const double* b, int n) {
 
 KeptCholesky::KeptCholesky(int n, const std::vector<int>& col_ptr, const std::vector<int>& row_index)
     : n_(n), nnz_(col_ptr.back()) {
-  cholmod_start(&common_);
-  a_ = cholmod_allocate_sparse(static_cast<std::size_t>(n), static_cast<std::size_t>(n), static_cast<std::size_t>(nnz_),
+  cholmod().start(&common_);
+  a_ = cholmod().allocate_sparse(static_cast<std::size_t>(n), static_cast<std::size_t>(n), static_cast<std::size_t>(nnz_),
                                1, 1, -1, CHOLMOD_REAL, &common_);
   SEGWAVE_REQUIRE(a_, "flow: CHOLMOD could not allocate the matrix (" << nnz_ << " nonzeros)");
   std::copy(col_ptr.begin(), col_ptr.end(), static_cast<int*>(a_->p));
@@ -42,28 +76,28 @@ KeptCholesky::KeptCholesky(int n, const std::vector<int>& col_ptr, const std::ve
   // Simplicial factorisation below 5e4 unknowns, supernodal above: the supernodal
   // path's dense blocks pay for themselves only on large systems.
   if (n < 50000) common_.supernodal = CHOLMOD_SIMPLICIAL;
-  l_ = cholmod_analyze(a_, &common_);
+  l_ = cholmod().analyze(a_, &common_);
   SEGWAVE_REQUIRE(l_ && common_.status == CHOLMOD_OK, "flow: CHOLMOD symbolic analysis failed");
   // CHOLMOD's count of the factorisation's flops, weighted by its time per flop relative
   // to the back-substitution's (kFactorisationWeight, docs/benchmarks.md).
   factor_cost_ = kFactorisationWeight * common_.fl;
-  b_ = cholmod_allocate_dense(static_cast<std::size_t>(n), 2, static_cast<std::size_t>(n), CHOLMOD_REAL, &common_);
+  b_ = cholmod().allocate_dense(static_cast<std::size_t>(n), 2, static_cast<std::size_t>(n), CHOLMOD_REAL, &common_);
   SEGWAVE_REQUIRE(b_, "flow: CHOLMOD could not allocate the right-hand sides");
 }
 
 KeptCholesky::~KeptCholesky() {
-  cholmod_free_dense(&b_, &common_);
-  cholmod_free_dense(&x_, &common_);
-  cholmod_free_dense(&y_, &common_);
-  cholmod_free_dense(&e_, &common_);
-  cholmod_free_factor(&l_, &common_);
-  cholmod_free_sparse(&a_, &common_);
-  cholmod_finish(&common_);
+  cholmod().free_dense(&b_, &common_);
+  cholmod().free_dense(&x_, &common_);
+  cholmod().free_dense(&y_, &common_);
+  cholmod().free_dense(&e_, &common_);
+  cholmod().free_factor(&l_, &common_);
+  cholmod().free_sparse(&a_, &common_);
+  cholmod().finish(&common_);
 }
 
 void KeptCholesky::factorise() {
   const double t0 = now_seconds();
-  cholmod_factorize(a_, l_, &common_);
+  cholmod().factorize(a_, l_, &common_);
   if (common_.status != CHOLMOD_OK || l_->minor < l_->n) {
     current_ = false;
     throw NumericalError("flow: CHOLMOD factorisation failed (status " + std::to_string(common_.status) + ", minor " +
@@ -94,14 +128,14 @@ void KeptCholesky::matrix_changed(bool keep) {
 
 void KeptCholesky::back_substitute(int ncols, const double* r, double* z) {
   if (b_->nzmax < static_cast<std::size_t>(n_) * static_cast<std::size_t>(ncols)) {
-    cholmod_free_dense(&b_, &common_);
-    b_ = cholmod_allocate_dense(static_cast<std::size_t>(n_), static_cast<std::size_t>(ncols),
+    cholmod().free_dense(&b_, &common_);
+    b_ = cholmod().allocate_dense(static_cast<std::size_t>(n_), static_cast<std::size_t>(ncols),
                                 static_cast<std::size_t>(n_), CHOLMOD_REAL, &common_);
     SEGWAVE_REQUIRE(b_, "flow: CHOLMOD could not allocate the right-hand sides");
   }
   b_->ncol = static_cast<std::size_t>(ncols);
   std::copy(r, r + static_cast<std::size_t>(n_) * ncols, static_cast<double*>(b_->x));
-  const int ok = cholmod_solve2(CHOLMOD_A, l_, b_, nullptr, &x_, nullptr, &y_, &e_, &common_);
+  const int ok = cholmod().solve2(CHOLMOD_A, l_, b_, nullptr, &x_, nullptr, &y_, &e_, &common_);
   SEGWAVE_REQUIRE(ok && x_, "flow: CHOLMOD solve failed");
   const double* xs = static_cast<const double*>(x_->x);
   std::copy(xs, xs + static_cast<std::size_t>(n_) * ncols, z);

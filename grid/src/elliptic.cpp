@@ -12,6 +12,7 @@
 #include <ostream>
 
 #include "segwave/core/error.hpp"
+#include "segwave/core/shared_library.hpp"
 #include "segwave/grid/amg.hpp"
 #include "fgmres.hpp"
 
@@ -123,6 +124,32 @@ ControlSet control_functions(const GridSpec& spec, const Linking& linking, const
   return c;
 }
 
+// UMFPACK's functions, from the library loaded when the first LU factorisation is made
+// (SharedLibrary): a grid that Newton-Krylov generates never loads UMFPACK and its BLAS.
+namespace {
+struct Umfpack {
+  decltype(&umfpack_di_defaults) defaults;
+  decltype(&umfpack_di_symbolic) symbolic;
+  decltype(&umfpack_di_numeric) numeric;
+  decltype(&umfpack_di_solve) solve;
+  decltype(&umfpack_di_free_symbolic) free_symbolic;
+  decltype(&umfpack_di_free_numeric) free_numeric;
+};
+
+const Umfpack& umfpack() {
+  static const Umfpack api = [] {
+    const SharedLibrary lib(SEGWAVE_UMFPACK_LIBRARY, "grid generation with the LU solver (UMFPACK)");
+    return Umfpack{SEGWAVE_LIBRARY_FUNCTION(lib, umfpack_di_defaults),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, umfpack_di_symbolic),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, umfpack_di_numeric),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, umfpack_di_solve),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, umfpack_di_free_symbolic),
+                   SEGWAVE_LIBRARY_FUNCTION(lib, umfpack_di_free_numeric)};
+  }();
+  return api;
+}
+}  // namespace
+
 // UMFPACK LU of the linearised system: symbolic analysis once per pattern, numeric
 // factorisations on demand, solves with the transposed CSR (= CSC of the transpose).
 struct EllipticGenerator::Factor {
@@ -132,23 +159,23 @@ struct EllipticGenerator::Factor {
   double info[UMFPACK_INFO];
   std::vector<double> values;  ///< the matrix values of the current numeric factorisation
   Factor() {
-    umfpack_di_defaults(control);
+    umfpack().defaults(control);
     control[UMFPACK_IRSTEP] = 0;  // the outer iteration corrects; refinement would cost a solve
   }
   ~Factor() {
-    if (numeric) umfpack_di_free_numeric(&numeric);
-    if (symbolic) umfpack_di_free_symbolic(&symbolic);
+    if (numeric) umfpack().free_numeric(&numeric);
+    if (symbolic) umfpack().free_symbolic(&symbolic);
   }
   void analyse(int n, const std::vector<int>& row_ptr, const std::vector<int>& col, const std::vector<double>& a) {
     if (symbolic) return;
-    const int status = umfpack_di_symbolic(n, n, row_ptr.data(), col.data(), a.data(), &symbolic, control, info);
+    const int status = umfpack().symbolic(n, n, row_ptr.data(), col.data(), a.data(), &symbolic, control, info);
     SEGWAVE_REQUIRE(status == UMFPACK_OK, "UMFPACK symbolic analysis failed (status " << status << ")");
   }
   void factorise(const std::vector<int>& row_ptr, const std::vector<int>& col, const std::vector<double>& a) {
-    if (numeric) umfpack_di_free_numeric(&numeric);
-    const int status = umfpack_di_numeric(row_ptr.data(), col.data(), a.data(), symbolic, &numeric, control, info);
+    if (numeric) umfpack().free_numeric(&numeric);
+    const int status = umfpack().numeric(row_ptr.data(), col.data(), a.data(), symbolic, &numeric, control, info);
     if (status != UMFPACK_OK) {
-      if (numeric) umfpack_di_free_numeric(&numeric);
+      if (numeric) umfpack().free_numeric(&numeric);
       throw NumericalError("grid generation: the linearised system is singular (UMFPACK status " +
                            std::to_string(status) + "); the grid is degenerate (coincident points?)");
     }
@@ -156,7 +183,7 @@ struct EllipticGenerator::Factor {
   }
   void solve(const std::vector<int>& row_ptr, const std::vector<int>& col, const std::vector<double>& b,
              std::vector<double>& x) {
-    umfpack_di_solve(UMFPACK_At, row_ptr.data(), col.data(), values.data(), x.data(), b.data(), numeric, control,
+    umfpack().solve(UMFPACK_At, row_ptr.data(), col.data(), values.data(), x.data(), b.data(), numeric, control,
                      info);
   }
 };
@@ -176,7 +203,7 @@ EllipticGenerator::EllipticGenerator(const Linking& linking) : linking_(&linking
 EllipticGenerator::~EllipticGenerator() = default;
 
 void EllipticGenerator::drop_factorisation() {
-  if (factor_ && factor_->numeric) umfpack_di_free_numeric(&factor_->numeric);
+  if (factor_ && factor_->numeric) umfpack().free_numeric(&factor_->numeric);
 }
 EllipticGenerator::EllipticGenerator(EllipticGenerator&&) noexcept = default;
 EllipticGenerator& EllipticGenerator::operator=(EllipticGenerator&&) noexcept = default;

@@ -25,11 +25,11 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/segwave_version.hpp.in ${CMAKE_CU
 target_link_libraries(segwave_app PUBLIC segwave::grid segwave::coupling segwave::flow segwave::postprocess segwave::linear CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS} segwave_options)
 
-# The MPI part of `segwave sweep` (mpi/sweep_ranks_mpi.cpp): a module the program loads with
+# The MPI part of `segwave sweep` (src/mpi/sweep_ranks_mpi.cpp): a module the program loads with
 # dlopen only when a sweep runs under mpirun (src/sweep_ranks.hpp), so that no other command
 # loads Open MPI and its libraries. Built next to the program; the program also finds it in
 # this build directory when the program alone is copied elsewhere.
-add_library(segwave_mpi MODULE ${CMAKE_CURRENT_SOURCE_DIR}/mpi/sweep_ranks_mpi.cpp)
+add_library(segwave_mpi MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/mpi/sweep_ranks_mpi.cpp)
 target_include_directories(segwave_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(segwave_mpi PRIVATE MPI::MPI_CXX segwave_options)
 set_target_properties(segwave_mpi PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)

@@ -1,7 +1,7 @@
 #pragma once
 /// The message passing of `segwave sweep` under a launcher (mpirun), behind an interface so
 /// that the program itself links no MPI library: the implementation is the module
-/// libsegwave_mpi.so (cases/mpi/sweep_ranks_mpi.cpp, linked against Open MPI), which
+/// libsegwave_mpi.so (cases/src/mpi/sweep_ranks_mpi.cpp, linked against Open MPI), which
 /// open_sweep_ranks loads with dlopen only when a sweep runs under a launcher. Every other
 /// command, and a sweep without a launcher, starts without the MPI libraries.
 #include <memory>
